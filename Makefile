@@ -1,0 +1,30 @@
+# The two set-up commands of the README.  Both install missing Debian
+# packages, configure and build; `demo` then runs the main job, `test` the
+# whole test suite through ctest.
+BUILD ?= build
+JOBS  ?= 2
+
+.PHONY: all deps configure build demo test bench clean
+
+all: build
+
+deps:
+	@./scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+demo: build
+	@./scripts/demo.sh $(BUILD)
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+bench: build
+	@$(BUILD)/bench/ascat_bench
+
+clean:
+	rm -rf $(BUILD)

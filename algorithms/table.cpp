@@ -1,0 +1,73 @@
+#include "algorithms/table.hpp"
+
+#include "geometry/errors.hpp"
+#include "geometry/text_io.hpp"
+
+namespace ascat {
+
+namespace {
+
+class Table final : public Algorithm {
+public:
+  Table(Distribution d, std::string spelling) : d_(std::move(d)), spelling_(std::move(spelling)) {}
+
+  AlgorithmSpec spec() const override { return {"table", {{"outcomes", spelling_}}, 0}; }
+
+  Requirements requirements() const override {
+    bool real = true;
+    for (const Outcome& o : d_.outcomes) real = real && o.destination.is_real();
+    Requirements r;
+    r.dimensions = real ? std::vector<int>{1, 2} : std::vector<int>{2};
+    r.defaults = Model{2, Vision::blind, Multiplicity::weak_local, Moves::rigid, Rational(0)};
+    return r;
+  }
+
+  std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
+    // The bit is only there when the model has it: a robot that knows it is
+    // alone stays, one that cannot know always draws.
+    if (view.others_here.has_value() && !*view.others_here) return {stay()};
+    return {d_};
+  }
+
+private:
+  Distribution d_;
+  std::string spelling_;
+};
+
+}  // namespace
+
+std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec) {
+  std::string text;
+  for (const auto& [k, v] : spec.params) {
+    if (k == "outcomes") text = v;
+    else throw InputError("algorithm 'table' has no parameter '" + k + "'");
+  }
+  if (text.empty()) throw InputError("algorithm 'table' needs --outcomes \"p:x,y;...\"");
+  Distribution d;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t semi = text.find(';', start);
+    const std::string item = text.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
+    const std::size_t colon = item.find(':');
+    if (colon == std::string::npos) {
+      throw InputError("malformed outcome '" + item + "' in --outcomes (expected p:x,y)");
+    }
+    const Rational p = parse_rational(item.substr(0, colon));
+    if (p <= 0) throw InputError("outcome '" + item + "' in --outcomes has a non-positive probability");
+    add_merged(d, {p, parse_point(item.substr(colon + 1)), Rational(0)});
+    if (semi == std::string::npos) break;
+    start = semi + 1;
+  }
+  // A table is drawn with fair coins: ceil(log2 k) of them for k outcomes
+  // (informational, as for every algorithm).
+  long coins = 0;
+  while ((std::size_t{1} << coins) < d.outcomes.size()) ++coins;
+  for (Outcome& o : d.outcomes) o.coins = Rational(coins);
+  if (d.total() != 1) {
+    throw InputError("probabilities in --outcomes '" + text + "' sum to " + format_rational(d.total()) +
+                     ", not 1");
+  }
+  return std::make_unique<Table>(std::move(d), text);
+}
+
+}  // namespace ascat

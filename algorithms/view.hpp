@@ -1,0 +1,23 @@
+#pragma once
+/// \file view.hpp
+/// What a robot sees in one Look, expressed in its own frame: the robot at
+/// the origin, with the unit, orientation and handedness the scheduler chose.
+
+#include "geometry/point.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace ascat {
+
+struct View {
+  int dimension = 2;
+  /// Weak local multiplicity bit ("another robot is at my location"),
+  /// present exactly when the model has weak local multiplicity.
+  std::optional<bool> others_here;
+  /// Occupied locations in local coordinates, sorted and duplicate-free,
+  /// the origin included; present exactly when the model has vision.
+  std::optional<std::vector<Point>> occupied;
+};
+
+}  // namespace ascat

@@ -1,0 +1,2 @@
+add_executable(ascat_bench simulate_bench.cpp)
+target_link_libraries(ascat_bench PRIVATE ascat_engine benchmark::benchmark)

@@ -1,0 +1,16 @@
+#pragma once
+/// \file commands.hpp
+/// The subcommands of `ascat`.  Each takes its arguments (after the command
+/// name) and returns the exit status; errors a user can cause are thrown as
+/// InputError and become exit status 2 in main().
+
+#include <string>
+#include <vector>
+
+namespace ascat::cli {
+
+int run_algorithms(const std::vector<std::string>& args);
+int run_simulate(const std::vector<std::string>& args);
+// COMMAND DECLARATIONS
+
+}  // namespace ascat::cli

@@ -1,0 +1,106 @@
+#include "engine/model_rules.hpp"
+
+#include "geometry/segment.hpp"
+#include "geometry/text_io.hpp"
+
+#include <algorithm>
+
+namespace ascat {
+
+View view_of(const Configuration& c, const Model& m, int k, const Frame& frame) {
+  View v;
+  v.dimension = m.dimension;
+  const Point& p = c[static_cast<std::size_t>(k)].l;
+  if (m.weak_local()) {
+    // A robot that is merely passing through and paused exactly here counts:
+    // the sensor looks at locations, not at idleness.
+    bool other = false;
+    for (std::size_t i = 0; i < c.size() && !other; ++i) {
+      other = static_cast<int>(i) != k && c[i].l == p;
+    }
+    v.others_here = other;
+  }
+  if (m.sees()) {
+    std::vector<Point> occ;
+    occ.reserve(c.size());
+    for (const Robot& r : c) occ.push_back(to_local(frame, p, r.l));
+    std::sort(occ.begin(), occ.end());
+    occ.erase(std::unique(occ.begin(), occ.end()), occ.end());
+    v.occupied = std::move(occ);
+  }
+  return v;
+}
+
+Illegal check_frame(const Model& m, const Frame& f) {
+  if (f.z.is_zero()) return std::string("frame with z = 0 (a frame must be a similarity)");
+  if (m.dimension == 1 && !f.z.is_real()) {
+    return "frame z = " + format_point(f.z) + " is not real, but the model is the line";
+  }
+  return std::nullopt;
+}
+
+namespace {
+Illegal check_robot(const Configuration& c, int k) {
+  if (k < 0 || static_cast<std::size_t>(k) >= c.size()) {
+    return "robot " + std::to_string(k) + " does not exist (" + std::to_string(c.size()) + " robots)";
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+Illegal check_look_compute(const Configuration& c, const Model& m, const LookCompute& s) {
+  if (auto e = check_robot(c, s.robot)) return e;
+  const Robot& r = c[static_cast<std::size_t>(s.robot)];
+  if (!r.idle()) {
+    return "robot " + std::to_string(s.robot) + " computes while moving (l = " + format_point(r.l) +
+           ", d = " + format_point(r.d) + ")";
+  }
+  return check_frame(m, s.frame);
+}
+
+Illegal check_move(const Configuration& c, const Model& m, const MoveStep& s) {
+  if (auto e = check_robot(c, s.robot)) return e;
+  const Robot& r = c[static_cast<std::size_t>(s.robot)];
+  const std::string who = "robot " + std::to_string(s.robot);
+  if (r.idle()) return who + " moves while idle (l = d = " + format_point(r.l) + ")";
+  if (!in_half_open_segment(s.to, r.l, r.d)) {
+    return who + " stops at " + format_point(s.to) + ", outside ]" + format_point(r.l) + ", " +
+           format_point(r.d) + "]";
+  }
+  if (s.interrupt == Interrupt::yes && !m.flexible()) {
+    return who + " is interrupted, but moves are rigid";
+  }
+  if (sgn(m.min_move) > 0 && s.to != r.d && dist2(r.l, s.to) < m.min_move * m.min_move) {
+    return who + " moves less than min-move " + format_rational(m.min_move) +
+           " without reaching its destination";
+  }
+  return std::nullopt;
+}
+
+void apply_look_compute(Configuration& c, const LookCompute& s, const Point& local_destination) {
+  Robot& r = c[static_cast<std::size_t>(s.robot)];
+  r.d = to_global(s.frame, r.l, local_destination);
+}
+
+void apply_move(Configuration& c, const MoveStep& s) {
+  Robot& r = c[static_cast<std::size_t>(s.robot)];
+  r.l = s.to;
+  if (s.interrupt == Interrupt::yes) r.d = s.to;
+}
+
+Illegal check_configuration(const Configuration& c, const Model& m) {
+  if (c.empty()) return std::string("a configuration needs at least one robot");
+  if (m.dimension == 1 && !on_the_line(c)) {
+    return std::string("configuration has a point off the real axis, but the model is the line");
+  }
+  return std::nullopt;
+}
+
+Illegal check_destination(const Model& m, const Point& local_destination) {
+  if (m.dimension == 1 && !local_destination.is_real()) {
+    return "destination " + format_point(local_destination) + " is not on the line";
+  }
+  return std::nullopt;
+}
+
+}  // namespace ascat

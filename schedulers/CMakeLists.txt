@@ -1,0 +1,2 @@
+add_library(ascat_schedulers rng.cpp scheduler.cpp)
+target_link_libraries(ascat_schedulers PUBLIC ascat_algorithms)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ascat needs, only those that are missing.
+# Idempotent and quiet when everything is present; exits non-zero with a clear
+# message when a package cannot be installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev
+  libboost-graph-dev libboost-program-options-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  nlohmann-json3-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing missing Debian packages: ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+    echo "install-deps: not root and no sudo; please install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+if ! $sudo apt-get update -qq >/dev/null; then
+  echo "install-deps: 'apt-get update' failed; cannot install ${missing[*]}" >&2
+  exit 1
+fi
+if ! $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null; then
+  echo "install-deps: 'apt-get install' failed for: ${missing[*]}" >&2
+  exit 1
+fi
