@@ -3,6 +3,7 @@
 # whole test suite through ctest.
 BUILD ?= build
 JOBS  ?= 2
+MAKEFLAGS += --no-print-directory
 
 .PHONY: all deps configure build demo test bench clean
 

@@ -19,6 +19,15 @@ public:
     return r;
   }
 
+  // With another location in sight the step is a third of a seen distance,
+  // in both directions with probability 1/2: any frame (a non-zero real z)
+  // gives the same two global destinations.  Alone in sight, the unit step
+  // scales with the frame.
+  bool frame_invariant(const View& view) const override {
+    if (!view.others_here.value_or(true)) return true;
+    return view.occupied.value().size() > 1;
+  }
+
   std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
     // Lines 1-2: a robot with no other robot at its position does nothing.
     // The bit is always there in a model check_model() accepted; reading a

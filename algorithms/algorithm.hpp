@@ -50,6 +50,25 @@ public:
   /// Precondition: `view` matches a model that check_model() accepted.
   virtual std::vector<Distribution> alternatives(const View& view, const Expansion& e) const = 0;
 
+  /// Scheduler-resolved choices beyond alternatives(), for algorithms whose
+  /// paper version lets the scheduler pick any point of a region (dp09: "an
+  /// arbitrary point of its Voronoi cell"): one distribution for each
+  /// suggested local point that lies in the region, built exactly as the
+  /// algorithm builds its own candidates.  Empty for other algorithms.  The
+  /// explorer suggests the points of interest; the certificate checker the
+  /// listed destinations, so that both accept exactly the same choices.
+  virtual std::vector<Distribution> suggested_alternatives(const View& view,
+                                                           const std::vector<Point>& points) const {
+    return {};
+  }
+
+  /// True when, for this view, the outcome distribution in global
+  /// coordinates does not depend on the frame (the algorithm commutes with
+  /// every similarity here).  The explorer then proposes the identity frame
+  /// only, since every other frame yields the same successors.  False by
+  /// default, which is always sound.
+  virtual bool frame_invariant(const View& view) const { return false; }
+
   /// True when some view yields an infinite distribution (truncated to
   /// Expansion::max_outcomes, with residual mass).
   virtual bool infinite() const { return false; }

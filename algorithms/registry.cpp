@@ -4,6 +4,11 @@
 
 #include "algorithms/alg1.hpp"
 #include "algorithms/table.hpp"
+#include "algorithms/alg2.hpp"
+#include "algorithms/alg3.hpp"
+#include "algorithms/dp09.hpp"
+#include "algorithms/cdpim10.hpp"
+#include "algorithms/bt17.hpp"
 // ALGORITHM HEADERS
 
 #include "geometry/errors.hpp"
@@ -25,6 +30,21 @@ const std::vector<Registered>& registry() {
         "blind + weak-local", "2 (1 with real u)",
         "--u circle|alternating|periodic:x,y;...  --weights geometric|inverse-square"},
        make_alg1},
+      {{"alg2", "Algorithm 2 (Section 5.1): flexible scattering on the line, steps u/3",
+        "vision + weak-local", "1", "none"},
+       make_alg2},
+      {{"alg3", "Algorithm 3 (Section 5.2): flexible scattering in the plane, rationalised",
+        "vision + weak-local", "2", "none"},
+       make_alg3},
+      {{"dp09", "Dieudonne-Petit SSYNC: coin, then a scheduler-chosen point of the Voronoi cell",
+        "vision (+ weak-local if present)", "2, 1", "--candidates basic|pairs"},
+       make_dp09},
+      {{"cdpim10", "Clement et al. SSYNC: uniform among n^2 points of the Voronoi cell (knows n)",
+        "vision (+ weak-local if present)", "2, 1", "none (uses the number of robots n)"},
+       make_cdpim10},
+      {{"bt17", "Bramas-Tixeuil SSYNC: uniform among f = (occupied locations + 1) points of the Voronoi cell",
+        "vision (+ weak-local if present)", "2, 1", "none"},
+       make_bt17},
       // ALGORITHM ENTRIES
       {{"table", "blind robot given by a finite distribution (Theorem 7)", "blind (+ weak-local if present)",
         "2 (1 with real outcomes)", "--outcomes \"p:x,y;p:x,y;...\""},

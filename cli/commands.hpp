@@ -11,6 +11,8 @@ namespace ascat::cli {
 
 int run_algorithms(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
+int run_search(const std::vector<std::string>& args);
+int run_verify(const std::vector<std::string>& args);
 // COMMAND DECLARATIONS
 
 }  // namespace ascat::cli

@@ -3,7 +3,9 @@
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <cctype>
 #include <fstream>
+#include <limits>
 #include <iostream>
 
 namespace ascat::cli {
@@ -63,12 +65,37 @@ Setup resolve_setup(const po::variables_map& vm) {
   return s;
 }
 
-bool parse_command(const std::string& command, const po::options_description& d,
-                   const std::vector<std::string>& args, po::variables_map& vm) {
+namespace {
+
+/// " FILE", " FILE..." for the help line.
+std::string operands(const po::positional_options_description* positional) {
+  std::string s;
+  if (positional == nullptr) return s;
+  const auto upper = [](std::string n) {
+    for (char& c : n) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return n;
+  };
+  const unsigned n = positional->max_total_count();
+  const bool unlimited = n == std::numeric_limits<unsigned>::max();
+  const std::string tail = unlimited ? positional->name_for_position(n - 1) : std::string();
+  for (unsigned i = 0; i < n && i < 64; ++i) {
+    const std::string name = positional->name_for_position(i);
+    if (unlimited && name == tail) return s + " " + upper(name) + "...";
+    s += " " + upper(name);
+  }
+  return s;
+}
+
+bool parse_command_impl(const std::string& command, const po::options_description& d,
+                        const po::positional_options_description* positional,
+                        const std::vector<std::string>& args, po::variables_map& vm) {
   po::options_description all(d);
   all.add_options()("help,h", "this help")("config", po::value<std::string>(), "INI file of options");
   try {
-    po::store(po::command_line_parser(args).options(all).run(), vm);
+    po::command_line_parser parser(args);
+    parser.options(all);
+    if (positional != nullptr) parser.positional(*positional);
+    po::store(parser.run(), vm);
     if (vm.count("config")) {
       const std::string path = vm["config"].as<std::string>();
       std::ifstream in(path);
@@ -80,10 +107,23 @@ bool parse_command(const std::string& command, const po::options_description& d,
     throw InputError(std::string(e.what()));
   }
   if (vm.count("help")) {
-    std::cout << "usage: ascat " << command << " [options]\n" << all << "\n";
+    std::cout << "usage: ascat " << command << " [options]" << operands(positional) << "\n" << all << "\n";
     return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool parse_command(const std::string& command, const po::options_description& d,
+                   const std::vector<std::string>& args, po::variables_map& vm) {
+  return parse_command_impl(command, d, nullptr, args, vm);
+}
+
+bool parse_command(const std::string& command, const po::options_description& d,
+                   const po::positional_options_description& positional,
+                   const std::vector<std::string>& args, po::variables_map& vm) {
+  return parse_command_impl(command, d, &positional, args, vm);
 }
 
 }  // namespace ascat::cli

@@ -37,4 +37,11 @@ Setup resolve_setup(const po::variables_map& vm);
 bool parse_command(const std::string& command, const po::options_description& d,
                    const std::vector<std::string>& args, po::variables_map& vm);
 
+/// The same with positional operands: `positional` maps positions to
+/// options of `d` (e.g. `pos.add("file", 1)`); the help line shows them in
+/// upper case ("usage: ascat verify [options] FILE").
+bool parse_command(const std::string& command, const po::options_description& d,
+                   const po::positional_options_description& positional,
+                   const std::vector<std::string>& args, po::variables_map& vm);
+
 }  // namespace ascat::cli

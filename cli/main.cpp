@@ -17,6 +17,8 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
   static const std::map<std::string, std::pair<Command, const char*>> c = {
       {"algorithms", {ascat::cli::run_algorithms, "list the algorithms, their sensors and parameters"}},
       {"simulate", {ascat::cli::run_simulate, "run an algorithm under a simulation scheduler"}},
+      {"search", {ascat::cli::run_search, "explore the game between scheduler and coins; find counterexamples"}},
+      {"verify", {ascat::cli::run_verify, "re-check a certificate (ascat-witness/1) from scratch"}},
       // COMMAND TABLE
   };
   return c;

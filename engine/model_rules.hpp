@@ -1,6 +1,6 @@
 #pragma once
 /// \file model_rules.hpp
-/// The rules of the ASYNC model: views, legality of the two atomic steps and
+/// The rules of the ASYNC model (views: algorithms/view.hpp): legality of the two atomic steps and
 /// their effect on a configuration (DESIGN.md §1, docs/model.md).  The
 /// simulator, the explorer and the certificate checker all go through here.
 
@@ -15,11 +15,6 @@ namespace ascat {
 
 /// Why a step is illegal, or nothing when it is legal.
 using Illegal = std::optional<std::string>;
-
-/// The view of robot `k` in `frame`: occupied locations in local
-/// coordinates (with vision) and the weak local bit (with that sensor).
-/// Cost: O(n log n).
-View view_of(const Configuration& c, const Model& m, int k, const Frame& frame);
 
 /// Checks a frame for the model: z != 0, and real z on the line.
 Illegal check_frame(const Model& m, const Frame& f);

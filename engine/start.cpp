@@ -28,8 +28,9 @@ Configuration make_start(const std::string& spec, int robots, const Model& model
     while (true) {
       const std::size_t comma = sizes.find(',', start);
       const std::string item = sizes.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      if (item.empty() || item.find_first_not_of("0123456789") != std::string::npos || std::stoul(item) == 0 ||
-          item.size() > 6) {
+      // The length test comes before std::stoul, which throws on overflow.
+      if (item.empty() || item.size() > 6 || item.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoul(item) == 0) {
         throw InputError("malformed stack size '" + item + "' in --start " + spec);
       }
       for (unsigned long i = 0; i < std::stoul(item); ++i) c.push_back(idle_at(j, 0));

@@ -1,0 +1,98 @@
+#include "algorithms/cdpim10.hpp"
+
+#include "geometry/errors.hpp"
+#include "geometry/rational_sqrt.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace ascat {
+
+namespace {
+
+// The k-th direction: a rational point of the unit circle in the plane, a
+// point of [-1, 1] \ {0} on the line.  Pairwise distinct for distinct k.
+Point direction(std::size_t k, int dimension) {
+  if (dimension == 1) {
+    const Rational x(1, static_cast<unsigned long>(k / 2 + 1));
+    return k % 2 == 0 ? Point(x, Rational(0)) : Point(Rational(-x), Rational(0));
+  }
+  const Rational t(1, static_cast<unsigned long>(k + 1));
+  const Rational d = 1 + t * t;
+  return {(1 - t * t) / d, 2 * t / d};
+}
+
+long ceil_log2(std::size_t k) {
+  long b = 0;
+  while ((std::size_t{1} << b) < k) ++b;
+  return b;
+}
+
+class Cdpim10 final : public Algorithm {
+public:
+  explicit Cdpim10(int n) : n_(n) {}
+
+  AlgorithmSpec spec() const override { return {"cdpim10", {}, n_}; }
+
+  Requirements requirements() const override {
+    Requirements r;
+    r.dimensions = {1, 2};
+    r.vision = Vision::locations;
+    r.multiplicity = Multiplicity::none;
+    r.defaults = Model{2, Vision::locations, Multiplicity::none, Moves::rigid, Rational(0)};
+    return r;
+  }
+
+  std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
+    // A robot whose bit says it is alone stays; without the bit it cannot
+    // know and draws, as in the original SSYNC algorithm.
+    if (view.others_here.has_value() && !*view.others_here) return {stay()};
+    const Rational s = radius(view.occupied.value());
+    const std::size_t count = static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_);
+    // Why strictly inside the Voronoi cell V = {x : |x| < |x - q|, q in O}:
+    // |s u(k)| = s |u(k)| <= s <= m/3 (s^2 <= m^2/9 by sqrt_lower_bound), and
+    // for q in O, |x - q| >= |q| - |x| >= m - m/3 > m/3 >= |x|.
+    const Rational p(1, static_cast<unsigned long>(count));
+    const Rational coins(ceil_log2(count));
+    Distribution d;
+    for (std::size_t k = 0; k < count; ++k) add_merged(d, {p, s * direction(k, view.dimension), coins});
+    return {d};
+  }
+
+private:
+  // s <= m/3 with m the distance to the nearest other occupied location;
+  // 1 (the frame's unit) when there is none, since the cell is then the
+  // whole space.
+  static Rational radius(const std::vector<Point>& occupied) {
+    bool any = false;
+    Rational m2(0);
+    for (const Point& q : occupied) {
+      if (q.is_zero()) continue;
+      if (!any || norm2(q) < m2) m2 = norm2(q);
+      any = true;
+    }
+    return any ? sqrt_lower_bound(m2 / 9) : Rational(1);
+  }
+
+  int n_;
+};
+
+}  // namespace
+
+std::unique_ptr<Algorithm> make_cdpim10(const AlgorithmSpec& spec) {
+  if (!spec.params.empty()) {
+    throw InputError("algorithm 'cdpim10' has no parameter '" + spec.params.begin()->first + "'");
+  }
+  if (spec.robots < 1) {
+    throw InputError("algorithm 'cdpim10' knows the number of robots n: give n (robots >= 1)");
+  }
+  // n^2 outcomes are listed one by one; beyond this the lists are too long
+  // for any exact search anyway.
+  if (spec.robots > 1024) {
+    throw InputError("algorithm 'cdpim10' supports at most 1024 robots (n^2 outcomes), got " +
+                     std::to_string(spec.robots));
+  }
+  return std::make_unique<Cdpim10>(spec.robots);
+}
+
+}  // namespace ascat

@@ -1,0 +1,294 @@
+// `ascat search`: the adversarial explorer.  Builds the game between the
+// scheduler's proposals and the robots' coins over exact canonical states,
+// then answers the question asked with graph algorithms only.
+#include "cli/commands.hpp"
+#include "cli/common_options.hpp"
+#include "engine/concrete_path.hpp"
+#include "engine/end_components.hpp"
+#include "engine/explorer.hpp"
+#include "engine/good_end_component.hpp"
+#include "engine/start.hpp"
+#include "engine/witness_writer.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/text_io.hpp"
+
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace ascat::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+enum class Question { scatter, safe_zone, new_multiplicity };
+
+Question parse_question(const std::string& s) {
+  if (s == "scatter") return Question::scatter;
+  if (s == "safe-zone") return Question::safe_zone;
+  if (s == "new-multiplicity") return Question::new_multiplicity;
+  throw InputError("unknown --question '" + s + "' (expected scatter, safe-zone or new-multiplicity)");
+}
+
+const char* question_text(Question q) {
+  switch (q) {
+    case Question::scatter:
+      return "can the scheduler keep two robots sharing a location infinitely often, fairly, with positive probability?";
+    case Question::safe_zone: return "can the APART start configuration reach a shared location?";
+    case Question::new_multiplicity:
+      return "can two robots that start at different locations come to share one (a new multiplicity point)?";
+  }
+  return "";
+}
+
+std::vector<Rational> parse_rational_list(const std::string& opt, const std::string& text) {
+  std::vector<Rational> v;
+  if (text.empty() || text == "none") return v;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    try {
+      v.push_back(parse_rational(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    } catch (const InputError& e) {
+      throw InputError("--" + opt + ": " + e.what());
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return v;
+}
+
+std::string join(const std::vector<Rational>& v) {
+  if (v.empty()) return "none";
+  std::string s;
+  for (const Rational& q : v) s += (s.empty() ? "" : ",") + format_rational(q);
+  return s;
+}
+
+}  // namespace
+
+int run_search(const std::vector<std::string>& args) {
+  po::options_description d("ascat search");
+  add_algorithm_options(d);
+  add_model_options(d);
+  d.add_options()
+      ("start", po::value<std::string>()->default_value("together"), "together|line|stacks:a,b,...|random|FILE.json")
+      ("seed", po::value<std::uint64_t>()->default_value(1), "seed for --start random")
+      ("question", po::value<std::string>()->default_value("scatter"), "scatter|safe-zone|new-multiplicity")
+      ("proposals", po::value<std::string>()->default_value("extended"), "basic|extended")
+      ("scales", po::value<std::string>()->default_value("none"), "extended: extra frame scales, e.g. 2,1/2")
+      ("fractions", po::value<std::string>()->default_value("none"), "extended: extra stops at these fractions of the way, e.g. 1/2,1/3")
+      ("quotient", po::value<std::string>(), "similarity|direct-similarity|translation (default: similarity; translation when --min-move > 0)")
+      ("max-states", po::value<std::size_t>()->default_value(2000000), "states stored at most")
+      ("max-depth", po::value<std::size_t>(), "breadth-first depth explored at most")
+      ("max-coord-bits", po::value<std::size_t>()->default_value(128), "drop successors with larger canonical coordinates")
+      ("time-limit", po::value<double>()->default_value(0), "seconds (0: none)")
+      ("memory-limit", po::value<std::size_t>()->default_value(0), "resident MiB (0: none)")
+      ("witness", po::value<std::string>(), "write the certificate (WITNESS.md) to FILE")
+      ("json", "print one JSON object instead of the report")
+      ("quiet", "no progress line on stderr");
+  po::variables_map vm;
+  if (!parse_command("search", d, args, vm)) return 0;
+
+  Setup s = resolve_setup(vm);
+  const Question question = parse_question(vm["question"].as<std::string>());
+  ProposalOptions po;
+  po.set = parse_proposal_set(vm["proposals"].as<std::string>());
+  po.scales = parse_rational_list("scales", vm["scales"].as<std::string>());
+  po.fractions = parse_rational_list("fractions", vm["fractions"].as<std::string>());
+  for (const Rational& q : po.scales) if (q <= 0) throw InputError("--scales must be positive");
+  const bool delta = sgn(s.model.min_move) > 0;
+  Quotient quotient = delta ? Quotient::translation : Quotient::similarity;
+  if (vm.count("quotient")) quotient = parse_quotient(vm["quotient"].as<std::string>());
+  if (delta && quotient != Quotient::translation) {
+    // A loop that shrinks in a scale quotient is no execution once moves must
+    // cover delta; translations keep lengths, so min-move stays meaningful.
+    throw InputError("--min-move > 0 needs --quotient translation (a quotient by scalings would let loops shrink)");
+  }
+  ExplorationLimits lim;
+  lim.max_states = vm["max-states"].as<std::size_t>();
+  if (lim.max_states < 1 || lim.max_states > 4000000000ULL) throw InputError("--max-states must be between 1 and 4e9");
+  if (vm.count("max-depth")) lim.max_depth = vm["max-depth"].as<std::size_t>();
+  lim.max_coord_bits = vm["max-coord-bits"].as<std::size_t>();
+  lim.time_limit = vm["time-limit"].as<double>();
+  if (lim.time_limit < 0) throw InputError("--time-limit must be >= 0");
+  lim.memory_limit_mb = vm["memory-limit"].as<std::size_t>();
+  if (vm.count("witness") && question != Question::scatter) {
+    throw InputError("--witness certifies the scatter question only (the other questions print their path)");
+  }
+  if (!s.algorithm->alternatives(View{s.model.dimension, true, std::vector<Point>{Point{}}}, s.expansion).front().exact) {
+    throw InputError("algorithm '" + s.algorithm->spec().name + "' with these parameters is not exact (simulation only)");
+  }
+  Rng rng(vm["seed"].as<std::uint64_t>());
+  const std::string start_spec = vm["start"].as<std::string>();
+  const Configuration start = make_start(start_spec, s.robots, s.model, rng);
+  if (question == Question::safe_zone && !is_apart(start)) {
+    throw InputError("--question safe-zone needs an APART start (all robots idle at distinct locations), e.g. --start line");
+  }
+  const bool json = vm.count("json") > 0;
+
+  SuccessorGenerator gen(s.model, *s.algorithm, po, s.expansion);
+  ProgressOptions prog;
+  prog.show = vm.count("quiet") == 0;
+  prog.interrupt = &g_interrupted;
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, on_sigint);
+  Explorer ex(gen, quotient, lim, prog);
+  std::optional<std::pair<StateId, std::size_t>> goal_hit;
+  std::function<bool(const Configuration&, const ExpandedAction&)> goal;
+  if (question == Question::safe_zone) {
+    goal = [&](const Configuration&, const ExpandedAction& a) {
+      for (const GeneratedOutcome& o : a.action.outcomes) if (has_collision(o.successor)) return true;
+      return false;
+    };
+  } else if (question == Question::new_multiplicity) {
+    // Robots are labelled, so "started apart" is a property of the labels:
+    // the question needs no history in the state.
+    goal = [&](const Configuration&, const ExpandedAction& a) {
+      for (const GeneratedOutcome& o : a.action.outcomes) {
+        const Configuration& c = o.successor;
+        for (std::size_t i = 0; i < c.size(); ++i) {
+          for (std::size_t j = i + 1; j < c.size(); ++j) {
+            if (start[i].l != start[j].l && c[i].l == c[j].l) return true;
+          }
+        }
+      }
+      return false;
+    };
+  }
+  // For the scatter question, look for a good end component now and then
+  // while exploring: one found in the partial graph is one of the game.
+  std::function<bool(const GameGraph&)> checkpoint;
+  if (question == Question::scatter) {
+    checkpoint = [](const GameGraph& partial) { return good_end_component(partial, end_components(partial)).has_value(); };
+  }
+  ex.explore(start, goal, checkpoint);
+  std::signal(SIGINT, previous);
+  const ExplorationStats& st = ex.stats();
+  const GameGraph& g = ex.graph();
+
+  std::string verdict;
+  std::optional<Witness> witness;
+  std::size_t components = 0, good = 0;
+  Json path_steps;
+  if (question == Question::scatter) {
+    const EndComponents ec = end_components(g);
+    components = ec.components.size();
+    for (std::size_t i = 0; i < components; ++i) good += is_good_component(g, ec, i);
+    if (const auto c = good_end_component(g, ec)) {
+      Json wstats{{"states", st.states}, {"transitions", st.transitions}, {"complete", st.complete()}};
+      witness = make_witness(ex, ec, *c, start, s.model, *s.algorithm, wstats);
+      if (delta && !witness->scale_consistent) {
+        // Cannot happen with the translation quotient; never report a
+        // shrinking loop as a counterexample for delta > 0.
+        throw std::logic_error("a certificate with a shrinking loop under min-move > 0");
+      }
+      verdict = "counterexample";
+    }
+  } else if (st.stop == StopReason::goal) {
+    // The goal action is the last one expanded: find it again and replay the
+    // path to it.
+    const StateId last = static_cast<StateId>(st.expanded - 1);
+    const std::vector<ExpandedAction> acts = ex.expand_stored(last);
+    for (std::size_t j = 0; j < acts.size(); ++j) {
+      if (goal(ex.state(last), acts[j])) { goal_hit = {last, j}; break; }
+    }
+    const ConcretePath cp = concrete_path(ex, s.model, start, goal_hit->first, goal_hit->second);
+    path_steps = cp.steps;
+    verdict = "counterexample";
+  }
+  if (verdict.empty()) verdict = st.complete() ? "none-complete" : "none-incomplete";
+
+  if (witness && vm.count("witness")) {
+    write_file_atomically(vm["witness"].as<std::string>(), witness->document.dump(2) + "\n");
+  }
+
+  AlgorithmSpec spec = s.algorithm->spec();
+  std::ostringstream alg;
+  alg << spec.name;
+  for (const auto& [k, v] : spec.params) alg << " " << k << "=" << v;
+  const bool infinite = s.algorithm->infinite();
+  const double per_state = st.states ? static_cast<double>(st.store_bytes) / static_cast<double>(st.states) : 0.0;
+
+  if (json) {
+    Json j;
+    j["verdict"] = verdict;
+    j["question"] = vm["question"].as<std::string>();
+    j["states"] = st.states;
+    j["transitions"] = st.transitions;
+    j["complete"] = st.complete();
+    j["seconds"] = st.seconds;
+    j["expanded"] = st.expanded;
+    j["actions"] = st.actions;
+    j["unexplored"] = st.unexplored();
+    j["unexplored_states"] = st.states - st.expanded;
+    j["dropped_successors"] = st.dropped;
+    j["truncated_computes"] = st.truncated_actions;
+    j["stop"] = to_string(st.stop);
+    j["end_components"] = components;
+    j["good_end_components"] = good;
+    j["peak_memory_bytes"] = st.peak_rss_bytes;
+    j["algorithm"] = alg.str();
+    j["model"] = model_to_json(s.model, s.robots);
+    j["start"] = start_spec;
+    j["proposals"] = to_string(po.set);
+    j["quotient"] = to_string(quotient);
+    if (witness) {
+      j["witness"] = Json{{"states", witness->states}, {"actions", witness->actions},
+                          {"prefix_steps", witness->prefix_steps}, {"minimised", witness->minimised},
+                          {"loop_scale_squared", to_json(witness->loop_scale2)}};
+    }
+    if (!path_steps.is_null()) j["path"] = path_steps;
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+
+  if (verdict == "counterexample") std::cout << "COUNTEREXAMPLE\n";
+  else if (verdict == "none-complete") std::cout << "NO COUNTEREXAMPLE (complete)\n";
+  else std::cout << "NO COUNTEREXAMPLE (incomplete: " << st.unexplored() << " unexplored)\n";
+  std::cout << "question: " << question_text(question) << "\n"
+            << "algorithm: " << alg.str() << "\n"
+            << "model: " << describe(s.model) << "\n"
+            << "robots: " << s.robots << ", start: " << start_spec << "\n"
+            << "proposals: " << to_string(po.set);
+  if (po.set == ProposalSet::extended) std::cout << " (scales " << join(po.scales) << ", fractions " << join(po.fractions) << ")";
+  std::cout << ", quotient: " << to_string(quotient) << "\n"
+            << "limits: max-states " << lim.max_states << ", max-depth "
+            << (vm.count("max-depth") ? std::to_string(lim.max_depth) : std::string("none")) << ", max-coord-bits "
+            << lim.max_coord_bits << ", max-outcomes " << s.expansion.max_outcomes << ", time-limit "
+            << (lim.time_limit > 0 ? std::to_string(lim.time_limit) + " s" : std::string("none")) << ", memory-limit "
+            << (lim.memory_limit_mb ? std::to_string(lim.memory_limit_mb) + " MiB" : std::string("none")) << "\n"
+            << "states: " << st.states << " (expanded " << st.expanded << "), actions: " << st.actions
+            << ", transitions: " << st.transitions << "\n";
+  if (question == Question::scatter) {
+    std::cout << "end components: " << components << " (good: " << good << ")\n";
+  }
+  std::cout << "stopped: " << to_string(st.stop) << "; unexplored: " << st.unexplored() << " ("
+            << st.states - st.expanded << " states not expanded, " << st.dropped << " successors dropped, "
+            << st.truncated_actions << " truncated computes)\n"
+            << std::fixed << std::setprecision(2) << "seconds: " << st.seconds << ", peak memory: "
+            << (st.peak_rss_bytes >> 20) << " MiB, store: " << std::setprecision(1) << per_state << " bytes/state\n";
+  if (witness) {
+    std::cout << "witness: " << (vm.count("witness") ? vm["witness"].as<std::string>() : std::string("(not written)"))
+              << ": " << witness->states << " states, " << witness->actions << " actions, prefix "
+              << witness->prefix_steps << " steps, " << (witness->minimised ? "minimised" : "whole end component")
+              << ", loop scale^2 " << format_rational(witness->loop_scale2) << "\n";
+  }
+  if (!path_steps.is_null()) {
+    std::cout << "path (" << path_steps.size() << " steps, concrete coordinates):\n";
+    for (const Json& step : path_steps) std::cout << "  " << step.dump() << "\n";
+  }
+  if (infinite) {
+    std::cout << "note: the algorithm's distributions are infinite; each compute lists its first " << s.expansion.max_outcomes
+              << " outcomes and the residual mass counts as an escape (never inside an end component)\n";
+  }
+  if (verdict != "counterexample") {
+    std::cout << "note: bounded evidence only: no counterexample among these proposals and limits; this is not a proof\n";
+  }
+  return 0;
+}
+
+}  // namespace ascat::cli

@@ -1,0 +1,794 @@
+// The certificate checker (WITNESS.md "What a checker verifies").  The
+// document is first read completely into plain structures, so that any
+// malformed field throws InputError (exit 2) before a semantic verdict is
+// reached; then the seven points and the scale rule are checked in a fixed
+// order, and the first failure is the reason (exit 1).
+//
+// Order of the semantic checks (the first failure wins):
+//   the algorithm runs in the model; configurations fit the model;
+//   state ids unique, strategy entries refer to listed states (once each),
+//   every state has an action;
+//   prefix steps one by one (legality, point 7), entry.state listed, entry.map (point 2);
+//   every action of every state in document order: legality and exact
+//   distribution (point 1), successor listed (point 3), next.map (point 2);
+//   one strongly connected graph (point 4); a shared location (point 5);
+//   every robot computes (point 6); the scale rule (min_move > 0).
+#include "engine/certificate_check.hpp"
+
+#include "algorithms/algorithm.hpp"
+#include "engine/model_rules.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/rational_sqrt.hpp"
+#include "geometry/text_io.hpp"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/strong_components.hpp>
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+namespace ascat {
+
+namespace {
+
+constexpr const char* kFormat = "ascat-witness/1";
+
+// ---------------------------------------------------------------------------
+// The document, read.
+
+struct Next {
+  long long state = 0;
+  Similarity map;
+};
+
+struct ListedOutcome {
+  Rational probability;
+  Point destination;
+  Next next;
+};
+
+enum class Kind { compute, move };
+
+struct Action {
+  Kind kind = Kind::compute;
+  int robot = 0;
+  Frame frame;                          // compute
+  std::vector<ListedOutcome> outcomes;  // compute
+  Point to;                             // move
+  Interrupt interrupt = Interrupt::no;  // move
+  Next next;                            // move
+};
+
+struct PrefixStep {
+  Kind kind = Kind::compute;
+  int robot = 0;
+  Frame frame;         // compute
+  Rational probability;  // compute
+  Point destination;   // compute
+  Point to;            // move
+  Interrupt interrupt = Interrupt::no;  // move
+};
+
+struct ListedState {
+  long long id = 0;
+  Configuration robots;
+};
+
+struct StrategyEntry {
+  long long state = 0;
+  std::vector<Action> actions;
+};
+
+struct Document {
+  Model model;
+  int robots = 0;
+  AlgorithmSpec spec;
+  Configuration initial;
+  std::vector<PrefixStep> prefix;
+  Next entry;
+  std::vector<ListedState> states;
+  std::vector<StrategyEntry> strategy;
+};
+
+const Json& field(const Json& j, const char* name, const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": expected an object");
+  if (!j.contains(name)) throw InputError(where + ": missing field '" + name + "'");
+  return j.at(name);
+}
+
+const Json& array_field(const Json& j, const char* name, const std::string& where) {
+  const Json& a = field(j, name, where);
+  if (!a.is_array()) throw InputError(where + "." + name + ": expected an array");
+  return a;
+}
+
+std::string at(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
+
+long long integer_from_json(const Json& j, const std::string& where) {
+  if (j.is_number_unsigned()) {
+    if (j.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max())) {
+      throw InputError(where + ": integer out of range");
+    }
+    return static_cast<long long>(j.get<unsigned long long>());
+  }
+  if (j.is_number_integer()) return j.get<long long>();
+  throw InputError(where + ": expected an integer");
+}
+
+int robot_from_json_index(const Json& j, const std::string& where) {
+  const long long k = integer_from_json(j, where);
+  if (k < std::numeric_limits<int>::min() || k > std::numeric_limits<int>::max()) {
+    throw InputError(where + ": robot index out of range");
+  }
+  return static_cast<int>(k);
+}
+
+bool boolean_from_json(const Json& j, const std::string& where) {
+  if (!j.is_boolean()) throw InputError(where + ": expected true or false");
+  return j.get<bool>();
+}
+
+Kind kind_from_json(const Json& j, const std::string& where) {
+  if (!j.is_string()) throw InputError(where + ": expected \"compute\" or \"move\"");
+  const std::string k = j.get<std::string>();
+  if (k == "compute") return Kind::compute;
+  if (k == "move") return Kind::move;
+  throw InputError(where + ": unknown kind '" + k + "' (expected \"compute\" or \"move\")");
+}
+
+Next next_from_json(const Json& j, const std::string& where) {
+  Next n;
+  n.state = integer_from_json(field(j, "state", where), where + ".state");
+  n.map = similarity_from_json(field(j, "map", where), where + ".map");
+  return n;
+}
+
+Configuration robots_from_json(const Json& j, int robots, const std::string& where) {
+  Configuration c = configuration_from_json(j, where);
+  if (static_cast<long long>(c.size()) != robots) {
+    throw InputError(where + ": " + std::to_string(c.size()) + " robots, but model.robots is " +
+                     std::to_string(robots));
+  }
+  return c;
+}
+
+Action action_from_json(const Json& j, const std::string& where) {
+  Action a;
+  a.kind = kind_from_json(field(j, "kind", where), where + ".kind");
+  a.robot = robot_from_json_index(field(j, "robot", where), where + ".robot");
+  if (a.kind == Kind::compute) {
+    a.frame = frame_from_json(field(j, "frame", where), where + ".frame");
+    const Json& outs = array_field(j, "outcomes", where);
+    for (std::size_t i = 0; i < outs.size(); ++i) {
+      const std::string w = at(where + ".outcomes", i);
+      ListedOutcome o;
+      o.probability = rational_from_json(field(outs[i], "probability", w), w + ".probability");
+      o.destination = point_from_json(field(outs[i], "destination", w), w + ".destination");
+      o.next = next_from_json(field(outs[i], "next", w), w + ".next");
+      // "coins" is informational: checkers ignore it (WITNESS.md).
+      a.outcomes.push_back(std::move(o));
+    }
+  } else {
+    a.to = point_from_json(field(j, "to", where), where + ".to");
+    a.interrupt = boolean_from_json(field(j, "interrupt", where), where + ".interrupt") ? Interrupt::yes
+                                                                                         : Interrupt::no;
+    a.next = next_from_json(field(j, "next", where), where + ".next");
+  }
+  return a;
+}
+
+PrefixStep step_from_json(const Json& j, const std::string& where) {
+  PrefixStep s;
+  s.kind = kind_from_json(field(j, "kind", where), where + ".kind");
+  s.robot = robot_from_json_index(field(j, "robot", where), where + ".robot");
+  if (s.kind == Kind::compute) {
+    s.frame = frame_from_json(field(j, "frame", where), where + ".frame");
+    const Json& o = field(j, "outcome", where);
+    const std::string w = where + ".outcome";
+    s.probability = rational_from_json(field(o, "probability", w), w + ".probability");
+    s.destination = point_from_json(field(o, "destination", w), w + ".destination");
+  } else {
+    s.to = point_from_json(field(j, "to", where), where + ".to");
+    s.interrupt = boolean_from_json(field(j, "interrupt", where), where + ".interrupt") ? Interrupt::yes
+                                                                                         : Interrupt::no;
+  }
+  return s;
+}
+
+Document read_document(const Json& doc) {
+  if (!doc.is_object()) throw InputError("certificate: expected a JSON object");
+  const Json& format = field(doc, "format", "certificate");
+  if (!format.is_string() || format.get<std::string>() != kFormat) {
+    throw InputError(std::string("format: expected \"") + kFormat + "\", got " + format.dump());
+  }
+  Document d;
+  d.model = model_from_json(field(doc, "model", "certificate"), d.robots, "model");
+
+  const Json& alg = field(doc, "algorithm", "certificate");
+  const Json& name = field(alg, "name", "algorithm");
+  if (!name.is_string()) throw InputError("algorithm.name: expected a string");
+  d.spec.name = name.get<std::string>();
+  const Json& params = field(alg, "params", "algorithm");
+  if (!params.is_object()) throw InputError("algorithm.params: expected an object of strings");
+  for (const auto& [k, v] : params.items()) {
+    if (!v.is_string()) throw InputError("algorithm.params." + k + ": expected a string");
+    d.spec.params[k] = v.get<std::string>();
+  }
+  d.spec.robots = d.robots;
+
+  d.initial = robots_from_json(field(doc, "initial", "certificate"), d.robots, "initial");
+
+  const Json& prefix = array_field(doc, "prefix", "certificate");
+  for (std::size_t i = 0; i < prefix.size(); ++i) d.prefix.push_back(step_from_json(prefix[i], at("prefix", i)));
+
+  d.entry = next_from_json(field(doc, "entry", "certificate"), "entry");
+
+  const Json& states = array_field(doc, "states", "certificate");
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const std::string w = at("states", i);
+    ListedState s;
+    s.id = integer_from_json(field(states[i], "id", w), w + ".id");
+    s.robots = robots_from_json(field(states[i], "robots", w), d.robots, w + ".robots");
+    d.states.push_back(std::move(s));
+  }
+
+  const Json& strategy = array_field(doc, "strategy", "certificate");
+  for (std::size_t i = 0; i < strategy.size(); ++i) {
+    const std::string w = at("strategy", i);
+    StrategyEntry e;
+    e.state = integer_from_json(field(strategy[i], "state", w), w + ".state");
+    const Json& actions = array_field(strategy[i], "actions", w);
+    for (std::size_t k = 0; k < actions.size(); ++k) {
+      e.actions.push_back(action_from_json(actions[k], at(w + ".actions", k)));
+    }
+    d.strategy.push_back(std::move(e));
+  }
+  return d;
+}
+
+// ---------------------------------------------------------------------------
+// Spelling for reasons.
+
+std::string spell(const Distribution& d) {
+  std::string s = "{";
+  for (std::size_t i = 0; i < d.outcomes.size(); ++i) {
+    s += (i ? "; " : "") + format_rational(d.outcomes[i].probability) + ": " +
+         format_point(d.outcomes[i].destination);
+  }
+  if (sgn(d.residual) != 0) s += std::string(d.outcomes.empty() ? "" : "; ") + "residual " + format_rational(d.residual);
+  return s + "}";
+}
+
+std::string spell(const std::vector<ListedOutcome>& os) {
+  std::string s = "{";
+  for (std::size_t i = 0; i < os.size(); ++i) {
+    s += (i ? "; " : "") + format_rational(os[i].probability) + ": " + format_point(os[i].destination);
+  }
+  return s + "}";
+}
+
+std::string spell(const Robot& r) { return "l = " + format_point(r.l) + ", d = " + format_point(r.d); }
+
+/// "3" or "3/2", plus the exact square root when it is rational.
+std::string spell_scale2(const Rational& s2) {
+  std::string s = format_rational(s2);
+  const Rational r = sqrt_lower_bound(s2);
+  if (r * r == s2) s += " (scale factor " + format_rational(r) + ")";
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// The checks.
+
+/// Thrown inside the checker to stop at the first semantic failure.
+struct Invalid {
+  std::string reason;
+};
+
+[[noreturn]] void fail(const std::string& reason) { throw Invalid{reason}; }
+
+struct Edge {
+  std::size_t from = 0;
+  std::size_t to = 0;
+  Rational scale2;
+  std::string label;  // "state 2, action 0 (compute, robot 1), outcome 1"
+};
+
+class Checker {
+public:
+  Checker(const Document& d, const CheckOptions& o) : d_(d), opt_(o) {}
+
+  CheckResult run() {
+    CheckResult r;
+    r.states = d_.states.size();
+    for (const StrategyEntry& e : d_.strategy) r.actions += e.actions.size();
+    // Unknown algorithms and parameters are malformed documents: make_algorithm
+    // throws InputError, which propagates.
+    alg_ = make_algorithm(d_.spec);
+    try {
+      check_algorithm_and_configurations();
+      check_index();
+      check_prefix_and_entry();
+      check_actions();
+      check_strongly_connected();
+      check_collision();
+      check_every_robot_computes();
+      check_scale(r);
+    } catch (const Invalid& inv) {
+      r.valid = false;
+      r.reason = inv.reason;
+      r.notes = notes_;
+      return r;
+    }
+    r.valid = true;
+    notes_.insert(notes_.begin(), std::to_string(r.states) + " states, " + std::to_string(r.actions) +
+                                      " actions, " + std::to_string(edges_.size()) + " transitions");
+    r.notes = notes_;
+    return r;
+  }
+
+private:
+  // -- the algorithm and the configurations fit the model ------------------
+  void check_algorithm_and_configurations() {
+    try {
+      check_model(*alg_, d_.model);
+    } catch (const InputError& e) {
+      fail(std::string("algorithm: ") + e.what());
+    }
+    if (auto e = check_configuration(d_.initial, d_.model)) fail("initial: " + *e);
+    for (const ListedState& s : d_.states) {
+      if (auto e = check_configuration(s.robots, d_.model)) fail("state " + std::to_string(s.id) + ": " + *e);
+    }
+  }
+
+  // -- ids, strategy entries ------------------------------------------------
+  void check_index() {
+    if (d_.states.empty()) fail("no state is listed");
+    for (std::size_t i = 0; i < d_.states.size(); ++i) {
+      if (!index_.emplace(d_.states[i].id, i).second) {
+        fail("state id " + std::to_string(d_.states[i].id) + " is listed twice");
+      }
+    }
+    entries_.assign(d_.states.size(), nullptr);
+    for (std::size_t i = 0; i < d_.strategy.size(); ++i) {
+      const StrategyEntry& e = d_.strategy[i];
+      const auto it = index_.find(e.state);
+      if (it == index_.end()) {
+        fail("strategy entry " + std::to_string(i) + " refers to state " + std::to_string(e.state) +
+             ", which is not listed");
+      }
+      if (entries_[it->second] != nullptr) {
+        fail("state " + std::to_string(e.state) + " has two strategy entries");
+      }
+      entries_[it->second] = &e;
+    }
+    for (std::size_t i = 0; i < d_.states.size(); ++i) {
+      if (entries_[i] == nullptr || entries_[i]->actions.empty()) {
+        fail("state " + std::to_string(d_.states[i].id) + " has no action");
+      }
+    }
+  }
+
+  // -- successor onto listed state (points 2 and 3) -------------------------
+  /// Index of the state `n` names, after checking that `n.map` sends
+  /// `successor` exactly onto it.
+  std::size_t check_next(const Configuration& successor, const Next& n, const std::string& label,
+                         const char* what = "map") {
+    const auto it = index_.find(n.state);
+    if (it == index_.end()) {
+      fail(label + ": successor state " + std::to_string(n.state) + " is not listed (the set is not closed)");
+    }
+    const Configuration& target = d_.states[it->second].robots;
+    for (std::size_t k = 0; k < successor.size(); ++k) {
+      const Robot image{n.map.apply(successor[k].l), n.map.apply(successor[k].d)};
+      if (image != target[k]) {
+        fail(label + ": " + what + " does not send the successor onto state " + std::to_string(n.state) +
+             " (robot " + std::to_string(k) + ": successor " + spell(successor[k]) + ", image " + spell(image) +
+             ", listed " + spell(target[k]) + ")");
+      }
+    }
+    return it->second;
+  }
+
+  // -- prefix (points 1 and 7) and entry (point 2) --------------------------
+  void check_prefix_and_entry() {
+    Configuration c = d_.initial;
+    for (std::size_t i = 0; i < d_.prefix.size(); ++i) {
+      const PrefixStep& s = d_.prefix[i];
+      const std::string label = "prefix step " + std::to_string(i) + " (" +
+                                (s.kind == Kind::compute ? "compute" : "move") + ", robot " +
+                                std::to_string(s.robot) + ")";
+      if (s.kind == Kind::compute) {
+        const LookCompute lc{s.robot, s.frame};
+        if (auto e = check_look_compute(c, d_.model, lc)) fail(label + ": " + *e);
+        if (auto e = check_destination(d_.model, s.destination)) fail(label + ": " + *e);
+        if (sgn(s.probability) <= 0) {
+          fail(label + ": outcome probability " + format_rational(s.probability) + " is not positive");
+        }
+        check_prefix_outcome(view_of(c, d_.model, s.robot, s.frame), s, label);
+        apply_look_compute(c, lc, s.destination);
+      } else {
+        const MoveStep ms{s.robot, s.to, s.interrupt};
+        // Prefix steps are concrete: min_move applies as it stands.
+        if (auto e = check_move(c, d_.model, ms)) fail(label + ": " + *e);
+        apply_move(c, ms);
+      }
+    }
+    entry_ = check_next(c, d_.entry, "entry", "entry.map");
+  }
+
+  /// Point 7: the outcome is one of the algorithm's, with its probability.
+  void check_prefix_outcome(const View& view, const PrefixStep& s, const std::string& label) {
+    std::vector<std::size_t> rounds;
+    for (std::size_t n : {std::size_t{64}, std::size_t{512}}) {
+      if (n < opt_.max_prefix_outcomes) rounds.push_back(n);
+    }
+    rounds.push_back(std::max<std::size_t>(opt_.max_prefix_outcomes, 1));
+    std::optional<Rational> other;  // the algorithm's probability when it differs
+    bool truncated = false;
+    bool inexact = false;
+    for (std::size_t n : rounds) {
+      other.reset();
+      truncated = false;
+      std::vector<Distribution> alts = alg_->alternatives(view, Expansion{n});
+      for (Distribution& d : alg_->suggested_alternatives(view, {s.destination})) alts.push_back(std::move(d));
+      for (const Distribution& a : alts) {
+        truncated = truncated || sgn(a.residual) != 0;
+        for (const Outcome& o : a.outcomes) {
+          if (o.destination != s.destination) continue;
+          if (!a.exact) {
+            inexact = true;
+          } else if (o.probability == s.probability) {
+            return;
+          } else {
+            other = o.probability;
+          }
+        }
+      }
+      if (!truncated) break;
+    }
+    if (inexact) {
+      fail(label + ": the algorithm's distribution is a rational approximation (simulation only), it "
+                   "cannot be certified");
+    }
+    const std::string dest = "destination " + format_point(s.destination);
+    if (other) {
+      fail(label + ": outcome probability " + format_rational(s.probability) + " differs from the algorithm's " +
+           format_rational(*other) + " for " + dest +
+           (truncated ? " (after " + std::to_string(rounds.back()) + " outcomes of an infinite distribution)" : ""));
+    }
+    if (truncated) {
+      fail(label + ": " + dest + " is not among the first " + std::to_string(rounds.back()) +
+           " outcomes of the algorithm's distribution (not of positive probability as far as checked)");
+    }
+    fail(label + ": " + dest + " has probability 0 in the algorithm's distribution for this view");
+  }
+
+  // -- listed actions (points 1, 2, 3) --------------------------------------
+  void check_actions() {
+    // Moves of listed states are checked against min_move by the scale rule
+    // (their coordinates are canonical, not concrete); everything else here.
+    Model no_delta = d_.model;
+    no_delta.min_move = 0;
+    for (std::size_t si = 0; si < d_.states.size(); ++si) {
+      const ListedState& st = d_.states[si];
+      const Configuration& c = st.robots;
+      const std::vector<Action>& actions = entries_[si]->actions;
+      for (std::size_t ai = 0; ai < actions.size(); ++ai) {
+        const Action& a = actions[ai];
+        const std::string label = "state " + std::to_string(st.id) + ", action " + std::to_string(ai) + " (" +
+                                  (a.kind == Kind::compute ? "compute" : "move") + ", robot " +
+                                  std::to_string(a.robot) + ")";
+        if (a.kind == Kind::compute) {
+          check_compute(c, a, label);
+          computes_.insert(a.robot);
+          const LookCompute lc{a.robot, a.frame};
+          for (std::size_t oi = 0; oi < a.outcomes.size(); ++oi) {
+            Configuration succ = c;
+            apply_look_compute(succ, lc, a.outcomes[oi].destination);
+            const std::string ol = label + ", outcome " + std::to_string(oi);
+            const std::size_t t = check_next(succ, a.outcomes[oi].next, ol);
+            edges_.push_back({si, t, a.outcomes[oi].next.map.scale2(), ol});
+          }
+        } else {
+          const MoveStep ms{a.robot, a.to, a.interrupt};
+          if (auto e = check_move(c, no_delta, ms)) fail(label + ": " + *e);
+          Configuration succ = c;
+          apply_move(succ, ms);
+          const std::size_t t = check_next(succ, a.next, label);
+          edges_.push_back({si, t, a.next.map.scale2(), label});
+          moves_.push_back({si, &a, label});
+        }
+      }
+    }
+  }
+
+  /// Point 1 for a compute: legal, and the outcomes are exactly one of the
+  /// algorithm's (finite, exact) distributions for the view.
+  void check_compute(const Configuration& c, const Action& a, const std::string& label) {
+    const LookCompute lc{a.robot, a.frame};
+    if (auto e = check_look_compute(c, d_.model, lc)) fail(label + ": " + *e);
+    if (a.outcomes.empty()) fail(label + ": lists no outcome");
+    Rational sum(0);
+    for (std::size_t i = 0; i < a.outcomes.size(); ++i) {
+      const ListedOutcome& o = a.outcomes[i];
+      if (auto e = check_destination(d_.model, o.destination)) fail(label + ", outcome " + std::to_string(i) + ": " + *e);
+      if (sgn(o.probability) <= 0) {
+        fail(label + ", outcome " + std::to_string(i) + ": probability " + format_rational(o.probability) +
+             " is not positive");
+      }
+      for (std::size_t j = 0; j < i; ++j) {
+        if (a.outcomes[j].destination == o.destination) {
+          fail(label + ": outcomes " + std::to_string(j) + " and " + std::to_string(i) + " have the same destination " +
+               format_point(o.destination) + " (equal destinations must be merged)");
+        }
+      }
+      sum += o.probability;
+    }
+    if (sum != 1) {
+      fail(label + ": outcome probabilities sum to " + format_rational(sum) +
+           ", not 1 (the whole distribution must be listed)");
+    }
+    const View view = view_of(c, d_.model, a.robot, a.frame);
+    // One more outcome than listed: a distribution that still has residual
+    // mass after that is infinite (or longer than the list) and can never be
+    // listed whole.
+    std::vector<Distribution> alts = alg_->alternatives(view, Expansion{a.outcomes.size() + 1});
+    {
+      // Scheduler-resolved points (dp09): the algorithm judges the listed
+      // destinations itself.
+      std::vector<Point> listed;
+      for (const ListedOutcome& o : a.outcomes) listed.push_back(o.destination);
+      for (Distribution& d : alg_->suggested_alternatives(view, listed)) alts.push_back(std::move(d));
+    }
+    bool all_truncated = !alts.empty();
+    bool inexact = false;
+    for (const Distribution& alt : alts) {
+      if (sgn(alt.residual) != 0) continue;
+      all_truncated = false;
+      if (!alt.exact) {
+        inexact = true;
+        continue;
+      }
+      if (alt.outcomes.size() != a.outcomes.size()) continue;
+      bool same = true;
+      for (const ListedOutcome& o : a.outcomes) {
+        const auto it = std::find_if(alt.outcomes.begin(), alt.outcomes.end(),
+                                     [&](const Outcome& x) { return x.destination == o.destination; });
+        if (it == alt.outcomes.end() || it->probability != o.probability) {
+          same = false;
+          break;
+        }
+      }
+      if (same) return;
+    }
+    if (alts.empty()) fail(label + ": the algorithm offers no distribution for this view");
+    if (all_truncated) {
+      fail(label + ": the algorithm's distribution for this view is infinite (residual mass " +
+           format_rational(alts.front().residual) + " after " + std::to_string(a.outcomes.size() + 1) +
+           " outcomes): it can never be listed whole");
+    }
+    if (inexact) {
+      fail(label + ": the algorithm's distribution is a rational approximation (simulation only), it cannot "
+                   "be certified");
+    }
+    std::string theirs = spell(alts.front());
+    if (alts.size() > 1) theirs = "any of its " + std::to_string(alts.size()) + " alternatives, first " + theirs;
+    fail(label + ": outcomes differ from the algorithm's distribution for the robot's view: listed " +
+         spell(a.outcomes) + ", algorithm " + theirs);
+  }
+
+  // -- point 4 ---------------------------------------------------------------
+  void check_strongly_connected() {
+    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    const std::size_t n = d_.states.size();
+    out_.assign(n, {});
+    in_.assign(n, {});
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      out_[edges_[i].from].push_back(i);
+      in_[edges_[i].to].push_back(i);
+    }
+    Graph g(n);
+    for (const Edge& e : edges_) boost::add_edge(e.from, e.to, g);
+    std::vector<int> component(n);
+    const int count = boost::strong_components(
+        g, boost::make_iterator_property_map(component.begin(), boost::get(boost::vertex_index, g)));
+    if (count == 1) return;
+    // Name a witness pair: a state that the entry state does not reach, or
+    // one that does not reach the entry state.
+    const std::vector<bool> fwd = reach(entry_, false), bwd = reach(entry_, true);
+    const std::string e = std::to_string(d_.states[entry_].id);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!fwd[i]) {
+        fail("not strongly connected (" + std::to_string(count) + " strongly connected components): state " + e +
+             " does not reach state " + std::to_string(d_.states[i].id));
+      }
+      if (!bwd[i]) {
+        fail("not strongly connected (" + std::to_string(count) + " strongly connected components): state " +
+             std::to_string(d_.states[i].id) + " does not reach state " + e);
+      }
+    }
+    fail("not strongly connected (" + std::to_string(count) + " strongly connected components)");
+  }
+
+  std::vector<bool> reach(std::size_t from, bool backwards) const {
+    std::vector<bool> seen(d_.states.size(), false);
+    std::deque<std::size_t> todo{from};
+    seen[from] = true;
+    while (!todo.empty()) {
+      const std::size_t u = todo.front();
+      todo.pop_front();
+      for (std::size_t ei : (backwards ? in_ : out_)[u]) {
+        const std::size_t b = backwards ? edges_[ei].from : edges_[ei].to;
+        if (!seen[b]) {
+          seen[b] = true;
+          todo.push_back(b);
+        }
+      }
+    }
+    return seen;
+  }
+
+  // -- point 5 ---------------------------------------------------------------
+  void check_collision() {
+    for (std::size_t i = 0; i < d_.states.size(); ++i) {
+      if (has_collision(d_.states[i].robots)) {
+        collision_ = i;
+        return;
+      }
+    }
+    fail("no state with a shared location (no listed state has two robots at the same location)");
+  }
+
+  // -- point 6 ---------------------------------------------------------------
+  void check_every_robot_computes() {
+    for (int k = 0; k < d_.robots; ++k) {
+      if (!computes_.count(k)) {
+        fail("robot " + std::to_string(k) + " never computes (no listed compute action: the scheduler is not fair)");
+      }
+    }
+  }
+
+  // -- the scale rule ---------------------------------------------------------
+  // sigma(s): the squared scale of state s's coordinates relative to concrete
+  // coordinates.  Along s -> t with map M, sigma(t) = sigma(s) |M.a|^2.  In a
+  // strongly connected graph sigma is consistent (one value per state) iff
+  // every closed walk has scale^2 product 1.
+
+  struct Potentials {
+    std::vector<std::optional<Rational>> sigma;
+    std::vector<std::string> via;             // how each state got its value
+    std::optional<std::size_t> conflict;      // an edge s -> t with sigma(s) w != sigma(t)
+  };
+
+  /// BFS from `root` with sigma(root) = `start`, stopping at the first conflict.
+  Potentials potentials(std::size_t root, const Rational& start, const std::string& root_via) const {
+    Potentials p;
+    p.sigma.resize(d_.states.size());
+    p.via.resize(d_.states.size());
+    p.sigma[root] = start;
+    p.via[root] = root_via;
+    std::deque<std::size_t> todo{root};
+    while (!todo.empty()) {
+      const std::size_t u = todo.front();
+      todo.pop_front();
+      for (std::size_t ei : out_[u]) {
+        const Edge& e = edges_[ei];
+        const Rational s = *p.sigma[u] * e.scale2;
+        if (!p.sigma[e.to]) {
+          p.sigma[e.to] = s;
+          p.via[e.to] = e.label;
+          todo.push_back(e.to);
+        } else if (*p.sigma[e.to] != s) {
+          p.conflict = ei;
+          return p;
+        }
+      }
+    }
+    return p;
+  }
+
+  /// Scale^2 product along a shortest path from `from` to `to` (exists: the
+  /// graph is strongly connected).
+  Rational path_product(std::size_t from, std::size_t to) const {
+    std::vector<std::optional<Rational>> prod(d_.states.size());
+    prod[from] = Rational(1);
+    std::deque<std::size_t> todo{from};
+    while (!todo.empty() && !prod[to]) {
+      const std::size_t u = todo.front();
+      todo.pop_front();
+      for (std::size_t ei : out_[u]) {
+        const Edge& e = edges_[ei];
+        if (!prod[e.to]) {
+          prod[e.to] = *prod[u] * e.scale2;
+          todo.push_back(e.to);
+        }
+      }
+    }
+    return prod[to].value_or(Rational(1));
+  }
+
+  void check_scale(CheckResult& r) {
+    const std::string cid = std::to_string(d_.states[collision_].id);
+
+    // Informational: with potentials rooted at the first collision state c,
+    // a conflict on s -> t gives two closed walks through c,
+    // c ~> s -> t ~> c and c ~> t ~> c, whose products differ: one is != 1.
+    const Potentials pc = potentials(collision_, Rational(1), "root");
+    if (!pc.conflict) {
+      r.loop_scale2 = Rational(1);
+      notes_.push_back("every loop keeps the concrete scale (scale^2 product 1 around collision state " + cid + ")");
+    } else {
+      const Edge& e = edges_[*pc.conflict];
+      const Rational back = path_product(e.to, collision_);
+      Rational walk = *pc.sigma[e.from] * e.scale2 * back;
+      if (walk == 1) walk = *pc.sigma[e.to] * back;
+      r.loop_scale2 = walk;
+      notes_.push_back("a loop through collision state " + cid + " has scale^2 product " + spell_scale2(walk) +
+                       (walk > 1 ? ": the concrete configuration shrinks at every turn (valid only because "
+                                   "min_move = 0: infinitesimal moves)"
+                                 : ": the concrete configuration grows at every turn (with min_move > 0 this "
+                                   "checker requires scale 1 on every loop)"));
+    }
+    if (sgn(d_.model.min_move) == 0) return;
+
+    // min_move > 0: sigma from the entry, in concrete units, must be consistent.
+    const Potentials pe = potentials(entry_, d_.entry.map.scale2(), "entry.map");
+    if (pe.conflict) {
+      const Edge& e = edges_[*pe.conflict];
+      fail("loop scale factor ≠ 1 with min_move > 0: state " + std::to_string(d_.states[e.to].id) +
+           " has scale^2 " + format_rational(*pe.sigma[e.to]) + " via " + pe.via[e.to] + " but " +
+           format_rational(*pe.sigma[e.from] * e.scale2) + " via " + e.label);
+    }
+    const Rational d2 = d_.model.min_move * d_.model.min_move;
+    for (const MoveRef& m : moves_) {
+      const Robot& rb = d_.states[m.state].robots[static_cast<std::size_t>(m.action->robot)];
+      if (m.action->to == rb.d) continue;
+      const Rational len2 = dist2(rb.l, m.action->to);
+      const Rational& sigma = *pe.sigma[m.state];
+      if (len2 < d2 * sigma) {
+        fail(m.label + ": robot " + std::to_string(m.action->robot) + " moves less than min_move " +
+             format_rational(d_.model.min_move) +
+             " in concrete units without reaching its destination (squared length " + format_rational(len2) +
+             " in state coordinates, state scale^2 " + format_rational(sigma) + ", so " +
+             format_rational(len2 / sigma) + " concretely, below " + format_rational(d2) + ")");
+      }
+    }
+    notes_.push_back("every move covers min_move " + format_rational(d_.model.min_move) +
+                     " in concrete units or reaches its destination");
+  }
+
+  struct MoveRef {
+    std::size_t state;
+    const Action* action;
+    std::string label;
+  };
+
+  const Document& d_;
+  const CheckOptions& opt_;
+  std::unique_ptr<Algorithm> alg_;
+  std::map<long long, std::size_t> index_;
+  std::vector<const StrategyEntry*> entries_;
+  std::size_t entry_ = 0;
+  std::size_t collision_ = 0;
+  std::set<int> computes_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<std::size_t>> out_;  // edge indices by source state
+  std::vector<std::vector<std::size_t>> in_;   // edge indices by target state
+  std::vector<MoveRef> moves_;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace
+
+CheckResult check_certificate(const Json& doc, const CheckOptions& options) {
+  const Document d = read_document(doc);
+  return Checker(d, options).run();
+}
+
+}  // namespace ascat

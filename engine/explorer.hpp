@@ -1,0 +1,111 @@
+#pragma once
+/// \file explorer.hpp
+/// The builder of the game graph: breadth-first exploration of the canonical
+/// states reachable from a start configuration, under limits that never
+/// crash the search but mark what they left unexplored.
+
+#include "engine/game_graph.hpp"
+#include "engine/state_store.hpp"
+#include "engine/successor_generator.hpp"
+#include "geometry/canonical_form.hpp"
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace ascat {
+
+struct ExplorationLimits {
+  std::size_t max_states = 2'000'000;
+  std::size_t max_depth = std::numeric_limits<std::size_t>::max();
+  std::size_t max_coord_bits = 128;  ///< successors with larger canonical coordinates are dropped
+  double time_limit = 0;             ///< seconds; 0 = none
+  std::size_t memory_limit_mb = 0;   ///< resident memory; 0 = none
+};
+
+enum class StopReason { complete, max_states, max_depth, time_limit, memory_limit, interrupted, goal };
+std::string to_string(StopReason r);
+
+struct ProgressOptions {
+  bool show = true;                              ///< a line on stderr about once a second
+  const std::atomic<bool>* interrupt = nullptr;  ///< set by a SIGINT handler
+};
+
+/// What the explorer measured.
+struct ExplorationStats {
+  std::size_t states = 0;
+  std::size_t expanded = 0;
+  std::size_t actions = 0;
+  std::size_t transitions = 0;       ///< (action, outcome) pairs
+  std::size_t dropped = 0;           ///< successors dropped by a limit
+  std::size_t truncated_actions = 0; ///< computes whose distribution was cut by --max-outcomes
+  std::size_t max_depth_reached = 0;
+  double seconds = 0;
+  std::size_t peak_rss_bytes = 0;
+  std::size_t store_bytes = 0;
+  StopReason stop = StopReason::complete;
+  std::size_t unexplored() const { return (states - expanded) + dropped; }
+  bool complete() const { return unexplored() == 0 && truncated_actions == 0; }
+};
+
+/// An action of a state with its successors' ids (nothing when dropped) and
+/// the maps that send each successor onto its canonical state.
+struct ExpandedAction {
+  GeneratedAction action;
+  std::vector<std::optional<StateId>> targets;
+  std::vector<Similarity> maps;
+  bool escape() const;
+};
+
+class Explorer {
+public:
+  Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {})
+      : gen_(g), quotient_(q), limits_(l), progress_(p) {}
+
+  /// Explores from `start`.  `goal(state, action)` (optional) stops the
+  /// search as soon as it holds for an expanded action.  The start's
+  /// canonical state has id 0.
+  /// `checkpoint(graph)` (optional) is called after 1024, 2048, 4096, ...
+  /// expanded states (a geometric schedule keeps its total cost linear) with
+  /// the graph so far, unexpanded states padded with empty action ranges;
+  /// returning true stops the search (StopReason::goal).  An end component
+  /// of that partial graph is one of the whole game: its actions' outcomes
+  /// are all explored.
+  void explore(const Configuration& start,
+               const std::function<bool(const Configuration&, const ExpandedAction&)>& goal = nullptr,
+               const std::function<bool(const GameGraph&)>& checkpoint = nullptr);
+
+  /// The actions of the stored state `id`, exactly as the search listed them
+  /// (same order, same deduplication), with store lookups only.
+  std::vector<ExpandedAction> expand_stored(StateId id) const;
+
+  const GameGraph& graph() const { return graph_; }
+  const StateStore& store() const { return store_; }
+  const ExplorationStats& stats() const { return stats_; }
+  Configuration state(StateId id) const { return decode_configuration(store_.encoding(id), robots_); }
+  /// The map sending the start configuration onto state 0.
+  const Similarity& start_map() const { return start_map_; }
+
+private:
+  void pad_graph();
+  std::vector<ExpandedAction> expand(const Configuration& c,
+                                     const std::function<std::optional<StateId>(const std::string&)>& id_of) const;
+
+  const SuccessorGenerator& gen_;
+  Quotient quotient_;
+  ExplorationLimits limits_;
+  ProgressOptions progress_;
+  std::size_t robots_ = 0;
+  StateStore store_;
+  GameGraph graph_;
+  ExplorationStats stats_;
+  Similarity start_map_;
+};
+
+/// Resident and peak resident memory of this process, in bytes.
+std::size_t resident_bytes();
+std::size_t peak_resident_bytes();
+
+}  // namespace ascat

@@ -1,0 +1,53 @@
+#pragma once
+/// \file state_store.hpp
+/// The state store of the explorer: canonical configurations kept as compact
+/// exact byte strings in one arena, with ids handed out in insertion order
+/// (Storm's split: the store knows nothing of the model).
+
+#include "geometry/configuration.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ascat {
+
+using StateId = std::uint32_t;
+
+/// Appends the exact encoding of `c` to `out`: the common denominator D of
+/// all coordinates, then the integers D*x of dx0, dy0, lx1, ly1, ... (l0 is
+/// the origin in every canonical form and is skipped), each as a zigzag
+/// varint, or a length-prefixed magnitude when it does not fit in 62 bits.  Precondition: c[0].l is the origin.  Cost: O(n) gcd/lcm.
+void encode_configuration(const Configuration& c, std::string& out);
+
+/// Inverse of encode_configuration for `n` robots.
+Configuration decode_configuration(std::string_view bytes, std::size_t n);
+
+/// Largest bit length of a numerator or denominator among the coordinates.
+std::size_t coordinate_bits(const Configuration& c);
+
+class StateStore {
+public:
+  StateStore();
+  /// The id of `encoding`, inserted (with the next id) when new; `second` is
+  /// true when it was inserted.  Amortised O(length).
+  std::pair<StateId, bool> insert(std::string_view encoding);
+  /// The id of `encoding` when stored.
+  std::optional<StateId> find(std::string_view encoding) const;
+  std::string_view encoding(StateId id) const {
+    return {reinterpret_cast<const char*>(arena_.data()) + offsets_[id], offsets_[id + 1] - offsets_[id]};
+  }
+  std::size_t size() const { return offsets_.size() - 1; }
+  /// Bytes held by the store (arena, offsets, hash table), for reports.
+  std::size_t memory_bytes() const;
+
+private:
+  void grow();
+  std::vector<std::uint8_t> arena_;
+  std::vector<std::uint64_t> offsets_;
+  std::vector<StateId> slots_;  // id + 1; 0 is empty
+};
+
+}  // namespace ascat

@@ -1,0 +1,50 @@
+#include "engine/successor_generator.hpp"
+
+#include "engine/model_rules.hpp"
+
+#include <cassert>
+
+namespace ascat {
+
+std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c) const {
+  std::vector<GeneratedAction> out;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const int robot = static_cast<int>(k);
+    if (c[k].idle()) {
+      for (const Frame& f : propose_frames(c, model_, algorithm_, robot, proposals_, expansion_)) {
+        const LookCompute lc{robot, f};
+        assert(!check_look_compute(c, model_, lc));
+        const View v = view_of(c, model_, robot, f);
+        std::vector<Distribution> alts = algorithm_.alternatives(v, expansion_);
+        if (proposals_.set == ProposalSet::extended) {
+          // The scheduler's own suggestions for algorithms that leave it a
+          // choice of point: the points of interest, in the robot's frame.
+          std::vector<Point> local;
+          for (const Point& t : points_of_interest(c, proposals_.set)) local.push_back(to_local(f, c[k].l, t));
+          for (Distribution& d : algorithm_.suggested_alternatives(v, local)) alts.push_back(std::move(d));
+        }
+        for (std::size_t i = 0; i < alts.size(); ++i) {
+          GeneratedAction a{lc, i, {}, alts[i].residual};
+          for (const Outcome& o : alts[i].outcomes) {
+            Configuration s = c;
+            apply_look_compute(s, lc, o.destination);
+            a.outcomes.push_back({o.probability, o.destination, o.coins, std::move(s)});
+          }
+          out.push_back(std::move(a));
+        }
+      }
+    } else {
+      for (const MoveStep& m : propose_moves(c, model_, robot, proposals_)) {
+        assert(!check_move(c, model_, m));
+        Configuration s = c;
+        apply_move(s, m);
+        GeneratedAction a{m, 0, {}, Rational(0)};
+        a.outcomes.push_back({Rational(1), m.to, Rational(0), std::move(s)});
+        out.push_back(std::move(a));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace ascat

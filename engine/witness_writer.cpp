@@ -1,0 +1,259 @@
+#include "engine/witness_writer.hpp"
+
+#include "engine/concrete_path.hpp"
+#include "engine/model_rules.hpp"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/strong_components.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <deque>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace ascat {
+
+namespace {
+
+constexpr std::size_t kFar = std::numeric_limits<std::size_t>::max();
+
+/// Chosen actions per state (indices into the explorer's listing of that state).
+using Choice = std::map<StateId, std::vector<std::size_t>>;
+
+/// True when the chosen actions, over their own states, are closed and
+/// strongly connected.
+bool strongly_connected(const GameGraph& g, const Choice& ch) {
+  std::map<StateId, std::size_t> index;
+  for (const auto& [s, _] : ch) index.emplace(s, index.size());
+  boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS> bg(index.size());
+  for (const auto& [s, acts] : ch) {
+    for (std::size_t j : acts) {
+      const auto a = g.first_action(s) + j;
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+        const auto it = index.find(g.targets[t]);
+        if (it == index.end()) return false;
+        boost::add_edge(index[s], it->second, bg);
+      }
+    }
+  }
+  std::vector<int> comp(index.size());
+  return boost::strong_components(bg, comp.data()) == 1;
+}
+
+/// Reverse breadth-first distances to `target` over the kept actions of the
+/// component ("some outcome gets closer").
+std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndComponents& ec,
+                                            const std::vector<StateId>& states, StateId target) {
+  std::map<StateId, std::vector<StateId>> preds;
+  for (StateId s : states) {
+    for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+      if (!ec.action_kept[a]) continue;
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) preds[g.targets[t]].push_back(s);
+    }
+  }
+  std::map<StateId, std::size_t> dist{{target, 0}};
+  std::deque<StateId> q{target};
+  while (!q.empty()) {
+    const StateId u = q.front();
+    q.pop_front();
+    for (StateId p : preds[u]) {
+      if (dist.emplace(p, dist[u] + 1).second) q.push_back(p);
+    }
+  }
+  return dist;
+}
+
+/// A small closed, strongly connected sub-component.  Targets: a collision
+/// state c and, for every robot, the state of one of its computes (the one
+/// nearest to c).  Every listed state gets, for every target, a "progress"
+/// action (one with an outcome strictly closer to that target), and the
+/// target states their computes; the listed set is the closure from c.
+/// Inside an end component chance can never leave, and from every listed
+/// state each target is reached with positive probability through listed
+/// actions, so the listing is strongly connected; c reaches everything
+/// listed by construction.  At most robots + 2 actions per state.
+Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<StateId>& states) {
+  StateId c = states.front();
+  for (StateId s : states) if (g.collision[s]) { c = s; break; }
+  const auto dist_c = distances_to(g, ec, states, c);
+  auto at = [](const std::map<StateId, std::size_t>& d, StateId s) {
+    const auto it = d.find(s);
+    return it == d.end() ? kFar : it->second;
+  };
+  std::vector<StateId> targets{c};
+  std::map<StateId, std::vector<std::size_t>> required;
+  for (std::size_t k = 0; k < g.robots; ++k) {
+    std::optional<std::pair<std::size_t, std::uint64_t>> best;
+    StateId where = c;
+    for (StateId s : states) {
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (!ec.action_kept[a] || !g.actions[a].compute || g.actions[a].robot != k) continue;
+        const std::pair<std::size_t, std::uint64_t> key{at(dist_c, s), a};
+        if (!best || key < *best) { best = key; where = s; }
+      }
+    }
+    assert(best);
+    required[where].push_back(best->second - g.first_action(where));
+    if (std::find(targets.begin(), targets.end(), where) == targets.end()) targets.push_back(where);
+  }
+  std::vector<std::map<StateId, std::size_t>> dist;
+  for (StateId t : targets) dist.push_back(t == c ? dist_c : distances_to(g, ec, states, t));
+
+  Choice ch;
+  std::deque<StateId> work{c};
+  std::set<StateId> listed{c};
+  while (!work.empty()) {
+    const StateId s = work.front();
+    work.pop_front();
+    std::vector<std::size_t> acts = required.count(s) ? required[s] : std::vector<std::size_t>{};
+    for (std::size_t j = 0; j < targets.size(); ++j) {
+      if (targets[j] == s) continue;
+      // Among the actions with an outcome one step closer, the one whose
+      // worst outcome is closest keeps the listing small.
+      std::optional<std::pair<std::size_t, std::uint64_t>> best;
+      const std::size_t here = at(dist[j], s);
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (!ec.action_kept[a]) continue;
+        std::size_t lo = kFar, hi = 0;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+          lo = std::min(lo, at(dist[j], g.targets[t]));
+          hi = std::max(hi, at(dist[j], g.targets[t]));
+        }
+        if (lo + 1 != here) continue;
+        const std::pair<std::size_t, std::uint64_t> key{hi, a};
+        if (!best || key < *best) best = key;
+      }
+      assert(best);
+      const std::size_t idx = best->second - g.first_action(s);
+      if (std::find(acts.begin(), acts.end(), idx) == acts.end()) acts.push_back(idx);
+    }
+    for (std::size_t idx : acts) {
+      const auto a = g.first_action(s) + idx;
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+        if (listed.insert(g.targets[t]).second) work.push_back(g.targets[t]);
+      }
+    }
+    std::sort(acts.begin(), acts.end());
+    ch[s] = std::move(acts);
+  }
+  return ch;
+}
+
+Json similarity_ref(std::size_t state, const Similarity& m) { return Json{{"state", state}, {"map", to_json(m)}}; }
+
+}  // namespace
+
+Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t component, const Configuration& start,
+                     const Model& model, const Algorithm& algorithm, const Json& stats) {
+  const GameGraph& g = ex.graph();
+  const std::vector<StateId>& states = ec.components[component];
+  Witness w;
+
+  Choice ch = minimise(g, ec, states);
+  w.minimised = strongly_connected(g, ch);
+  if (!w.minimised) {
+    // Fall back to the whole maximal end component: closed and strongly
+    // connected by construction.
+    ch.clear();
+    for (StateId s : states) {
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (ec.action_kept[a]) ch[s].push_back(a - g.first_action(s));
+      }
+    }
+  }
+
+  // Listed ids: 0.. in increasing explorer id.
+  std::map<StateId, std::size_t> id;
+  for (const auto& [s, _] : ch) id.emplace(s, id.size());
+
+  Json jstates = Json::array(), jstrategy = Json::array();
+  // Squared scale potential of each listed state relative to the first one,
+  // to find the loop scale and check that no loop shrinks.
+  std::map<StateId, Rational> sigma{{ch.begin()->first, Rational(1)}};
+  std::vector<std::tuple<StateId, StateId, Rational>> edges;
+  for (const auto& [s, acts] : ch) {
+    jstates.push_back(Json{{"id", id[s]}, {"robots", to_json(ex.state(s))}});
+    const std::vector<ExpandedAction> listed = ex.expand_stored(s);
+    Json jacts = Json::array();
+    for (std::size_t j : acts) {
+      const ExpandedAction& ea = listed[j];
+      Json ja;
+      if (const auto* lc = std::get_if<LookCompute>(&ea.action.step)) {
+        ja = Json{{"kind", "compute"}, {"robot", lc->robot}, {"frame", to_json(lc->frame)}};
+        Json outs = Json::array();
+        for (std::size_t t = 0; t < ea.action.outcomes.size(); ++t) {
+          const GeneratedOutcome& o = ea.action.outcomes[t];
+          outs.push_back(Json{{"probability", to_json(o.probability)},
+                              {"destination", to_json(o.destination)},
+                              {"coins", to_json(o.coins)},
+                              {"next", similarity_ref(id.at(*ea.targets[t]), ea.maps[t])}});
+          edges.emplace_back(s, *ea.targets[t], ea.maps[t].scale2());
+        }
+        ja["outcomes"] = std::move(outs);
+      } else {
+        const auto& mv = std::get<MoveStep>(ea.action.step);
+        ja = Json{{"kind", "move"},
+                  {"robot", mv.robot},
+                  {"to", to_json(mv.to)},
+                  {"interrupt", mv.interrupt == Interrupt::yes},
+                  {"next", similarity_ref(id.at(*ea.targets[0]), ea.maps[0])}};
+        edges.emplace_back(s, *ea.targets[0], ea.maps[0].scale2());
+      }
+      jacts.push_back(std::move(ja));
+      ++w.actions;
+    }
+    jstrategy.push_back(Json{{"state", id[s]}, {"actions", std::move(jacts)}});
+  }
+  w.states = ch.size();
+
+  // Propagate the potentials; an inconsistent edge is a loop that shrinks or
+  // grows, whose factor is reported.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& [s, t, k] : edges) {
+      if (sigma.count(s) && !sigma.count(t)) { sigma[t] = sigma[s] * k; grew = true; }
+    }
+  }
+  for (const auto& [s, t, k] : edges) {
+    if (sigma.at(s) * k != sigma.at(t)) {
+      w.scale_consistent = false;
+      w.loop_scale2 = sigma.at(s) * k / sigma.at(t);
+      break;
+    }
+  }
+
+  // Shortest prefix: breadth-first over every explored action from state 0.
+  std::set<StateId> listed_states;
+  for (const auto& [s, _] : ch) listed_states.insert(s);
+  const StateId hit = *nearest_state(g, [&](StateId s) { return listed_states.count(s) > 0; });
+  ConcretePath cp = concrete_path(ex, model, start, hit);
+  Json prefix = std::move(cp.steps);
+  const Similarity m = cp.map;
+  const std::size_t path_size = prefix.size();
+  w.prefix_steps = path_size;
+
+  AlgorithmSpec spec = algorithm.spec();
+  Json params = Json::object();
+  for (const auto& [k, v] : spec.params) params[k] = v;
+  Json doc;
+  doc["format"] = "ascat-witness/1";
+  doc["model"] = model_to_json(model, static_cast<int>(start.size()));
+  doc["algorithm"] = Json{{"name", spec.name}, {"params", params}};
+  doc["initial"] = to_json(start);
+  doc["prefix"] = std::move(prefix);
+  doc["entry"] = similarity_ref(id.at(hit), m);
+  doc["states"] = std::move(jstates);
+  doc["strategy"] = std::move(jstrategy);
+  Json st = stats;
+  st["listed_states"] = w.states;
+  st["listed_actions"] = w.actions;
+  st["minimised"] = w.minimised;
+  st["loop_scale_squared"] = to_json(w.loop_scale2);
+  doc["stats"] = std::move(st);
+  w.document = std::move(doc);
+  return w;
+}
+
+}  // namespace ascat

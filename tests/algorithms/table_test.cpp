@@ -1,0 +1,123 @@
+// The `table` algorithm: a user-given finite distribution.
+#include "algorithms/table.hpp"
+
+#include "algorithms/algorithm.hpp"
+#include "geometry/errors.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ascat {
+namespace {
+
+Rational q(long n, long d = 1) {
+  Rational r(n, d);
+  r.canonicalize();
+  return r;
+}
+Point pt(long x, long y) { return {q(x), q(y)}; }
+
+std::unique_ptr<Algorithm> table(const std::string& outcomes) {
+  return make_algorithm({"table", {{"outcomes", outcomes}}, 0});
+}
+
+View view(std::optional<bool> bit) {
+  View v;
+  v.others_here = bit;
+  return v;
+}
+
+TEST(Table, Distribution) {
+  const auto a = table("1/2:0,0;1/4:1,0;1/4:0,-1");
+  EXPECT_FALSE(a->infinite());
+  const Distribution d = a->distribution(view(true));
+  ASSERT_EQ(d.outcomes.size(), 3u);
+  EXPECT_EQ(d.outcomes[0].destination, pt(0, 0));
+  EXPECT_EQ(d.outcomes[0].probability, q(1, 2));
+  EXPECT_EQ(d.outcomes[1].destination, pt(1, 0));
+  EXPECT_EQ(d.outcomes[1].probability, q(1, 4));
+  EXPECT_EQ(d.outcomes[2].destination, pt(0, -1));
+  EXPECT_EQ(d.outcomes[2].probability, q(1, 4));
+  for (const Outcome& o : d.outcomes) EXPECT_EQ(o.coins, 2);  // ceil(log2 3)
+  EXPECT_EQ(d.residual, 0);
+  EXPECT_TRUE(d.exact);
+  EXPECT_EQ(a->spec().name, "table");
+  EXPECT_EQ(a->spec().params.at("outcomes"), "1/2:0,0;1/4:1,0;1/4:0,-1");
+}
+
+TEST(Table, WithAndWithoutTheWeakBit) {
+  const auto a = table("1/2:1,0;1/2:-1,0");
+  // Bit says alone: stay.
+  const Distribution alone = a->distribution(view(false));
+  ASSERT_EQ(alone.outcomes.size(), 1u);
+  EXPECT_EQ(alone.outcomes[0].destination, Point{});
+  EXPECT_EQ(alone.outcomes[0].probability, 1);
+  // Bit says others here: draw.
+  EXPECT_EQ(a->distribution(view(true)).outcomes.size(), 2u);
+  // No bit in the model (Theorem 7's robots): always draw.
+  const Distribution blind = a->distribution(view(std::nullopt));
+  ASSERT_EQ(blind.outcomes.size(), 2u);
+  EXPECT_EQ(blind.outcomes[0].destination, pt(1, 0));
+  EXPECT_EQ(blind.outcomes[1].destination, pt(-1, 0));
+  EXPECT_EQ(blind.outcomes[0].coins, 1);
+  // A model without the bit is accepted.
+  Model none;
+  none.multiplicity = Multiplicity::none;
+  EXPECT_NO_THROW(check_model(*a, none));
+}
+
+TEST(Table, MergesEqualDestinations) {
+  const auto a = table("1/4:1,0;1/2:0,0;1/4:1,0");
+  const Distribution d = a->distribution(view(std::nullopt));
+  ASSERT_EQ(d.outcomes.size(), 2u);
+  EXPECT_EQ(d.outcomes[0].destination, pt(1, 0));
+  EXPECT_EQ(d.outcomes[0].probability, q(1, 2));
+  EXPECT_EQ(d.outcomes[1].destination, pt(0, 0));
+  EXPECT_EQ(d.outcomes[1].coins, 1);  // two outcomes after merging
+}
+
+TEST(Table, SingleOutcomeUsesNoCoin) {
+  const Distribution d = table("1:2,3")->distribution(view(true));
+  ASSERT_EQ(d.outcomes.size(), 1u);
+  EXPECT_EQ(d.outcomes[0].coins, 0);
+  EXPECT_EQ(d.outcomes[0].destination, pt(2, 3));
+}
+
+TEST(Table, Dimensions) {
+  EXPECT_EQ(table("1/2:1,0;1/2:-3,0")->requirements().dimensions, (std::vector<int>{1, 2}));
+  EXPECT_EQ(table("1/2:1,0;1/2:0,1")->requirements().dimensions, std::vector<int>{2});
+  Model line;
+  line.dimension = 1;
+  EXPECT_THROW(check_model(*table("1/2:1,0;1/2:0,1"), line), InputError);
+  EXPECT_NO_THROW(check_model(*table("1:1,0"), line));
+}
+
+void expect_rejected(const std::string& outcomes, const std::string& mentioned) {
+  try {
+    table(outcomes);
+    ADD_FAILURE() << "accepted " << outcomes;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(mentioned), std::string::npos) << e.what();
+  }
+}
+
+TEST(Table, Malformed) {
+  expect_rejected("", "--outcomes");
+  expect_rejected("1/2:0,0;1/2", "'1/2'");              // no colon
+  expect_rejected("1/2:0,0;", "''");                     // empty item
+  expect_rejected("x:0,0", "'x'");                       // bad probability
+  expect_rejected("1/2:0;1/2:1,0", "'0'");               // bad point
+  expect_rejected("1/2:0,0;1/2:1,y", "'1,y'");
+  expect_rejected("0:0,0;1:1,0", "non-positive");
+  expect_rejected("-1/2:0,0;3/2:1,0", "non-positive");
+  EXPECT_THROW(make_algorithm({"table", {}, 0}), InputError);
+  EXPECT_THROW(make_algorithm({"table", {{"outcomes", "1:0,0"}, {"u", "circle"}}, 0}), InputError);
+}
+
+TEST(Table, SumMustBeOne) {
+  expect_rejected("1/2:0,0;1/3:1,0", "5/6");
+  expect_rejected("1/2:0,0;1/2:1,0;1/2:2,0", "3/2");
+  expect_rejected("1/2:0,0", "1/2, not 1");
+}
+
+}  // namespace
+}  // namespace ascat

@@ -1,0 +1,546 @@
+// The certificate checker on hand-built certificates: one valid certificate
+// derived by hand (table algorithm on the line), and mutated copies, each
+// rejected for its own reason.
+#include "engine/certificate_check.hpp"
+
+#include "geometry/errors.hpp"
+#include "geometry/text_io.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ascat {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Certificate V: table algorithm {1/2: stay, 1/2: local 1}, the line, blind,
+// no multiplicity, rigid, min_move 0, two robots.
+//
+//   S0 = [0 | 1]            r0 computes, frame z = 1:
+//                             0 -> S0 (id);  1 -> [0->1 | 1] = S1 (id)
+//   S1 = [0->1 | 1]         r0 moves to 1: [1 | 1] --(w - 1)--> S2
+//   S2 = [0 | 0]            r0 computes, z = 1:  0 -> S2;  1 -> [0->1 | 0] = S4
+//                           r1 computes, z = -1: 0 -> S2;  1 -> [0 | 0->-1] = S3
+//   S3 = [0 | 0->-1]        r1 moves to -1: [0 | -1] --(-conj w)--> S0
+//   S4 = [0->1 | 0]         r0 moves to 1: [1 | 0] --(-w + 1)--> S0
+//
+// Prefix from [3 | 3]: r1 computes with z = 2 and draws local 1 (d = 5),
+// moves to 5; (w - 3)/2 sends [3 | 5] onto S0.
+const char* const kValid = R"({
+  "format": "ascat-witness/1",
+  "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none",
+            "moves": "rigid", "min_move": "0"},
+  "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
+  "initial": [{"l": "3,0", "d": "3,0"}, {"l": "3,0", "d": "3,0"}],
+  "prefix": [
+    {"kind": "compute", "robot": 1, "frame": {"z": "2,0", "mirror": false},
+     "outcome": {"probability": "1/2", "destination": "1,0", "coins": 1}},
+    {"kind": "move", "robot": 1, "to": "5,0", "interrupt": false}
+  ],
+  "entry": {"state": 0, "map": {"a": "1/2,0", "b": "-3/2,0", "mirror": false}},
+  "states": [
+    {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}]},
+    {"id": 1, "robots": [{"l": "0,0", "d": "1,0"}, {"l": "1,0", "d": "1,0"}]},
+    {"id": 2, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 3, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "-1,0"}]},
+    {"id": 4, "robots": [{"l": "0,0", "d": "1,0"}, {"l": "0,0", "d": "0,0"}]}
+  ],
+  "strategy": [
+    {"state": 0, "actions": [
+      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
+        {"probability": "1/2", "destination": "0,0", "coins": 1,
+         "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+        {"probability": "1/2", "destination": "1,0", "coins": 1,
+         "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
+    {"state": 1, "actions": [
+      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
+       "next": {"state": 2, "map": {"a": "1,0", "b": "-1,0", "mirror": false}}}]},
+    {"state": 2, "actions": [
+      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
+        {"probability": "1/2", "destination": "0,0",
+         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+        {"probability": "1/2", "destination": "1,0",
+         "next": {"state": 4, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
+      {"kind": "compute", "robot": 1, "frame": {"z": "-1,0", "mirror": false}, "outcomes": [
+        {"probability": "1/2", "destination": "0,0",
+         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+        {"probability": "1/2", "destination": "1,0",
+         "next": {"state": 3, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
+    {"state": 3, "actions": [
+      {"kind": "move", "robot": 1, "to": "-1,0", "interrupt": false,
+       "next": {"state": 0, "map": {"a": "-1,0", "b": "0,0", "mirror": true}}}]},
+    {"state": 4, "actions": [
+      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
+       "next": {"state": 0, "map": {"a": "-1,0", "b": "1,0", "mirror": false}}}]}
+  ],
+  "stats": {"built": "by hand"}
+})";
+
+// Certificate T (same algorithm and model): a non-reaching move in a loop
+// of scale 1.
+//   T0 = [0 | 0]        r0 computes, z = 2: 0 -> T0; 1 -> [0->2 | 0] = T1
+//   T1 = [0->2 | 0]     r0 moves to 1 (stops half-way): T2
+//   T2 = [1->2 | 0]     r0 moves to 2: T3
+//   T3 = [2 | 0]        r1 computes, z = 2: 0 -> T3; 1 -> [2 | 0->2] = T4
+//   T4 = [2 | 0->2]     r1 moves to 2: [2 | 2] --(w - 2)--> T0
+const char* const kStopHalfway = R"({
+  "format": "ascat-witness/1",
+  "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none",
+            "moves": "rigid", "min_move": "0"},
+  "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
+  "initial": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}],
+  "prefix": [],
+  "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
+  "states": [
+    {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 1, "robots": [{"l": "0,0", "d": "2,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 2, "robots": [{"l": "1,0", "d": "2,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 3, "robots": [{"l": "2,0", "d": "2,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 4, "robots": [{"l": "2,0", "d": "2,0"}, {"l": "0,0", "d": "2,0"}]}
+  ],
+  "strategy": [
+    {"state": 0, "actions": [
+      {"kind": "compute", "robot": 0, "frame": {"z": "2,0", "mirror": false}, "outcomes": [
+        {"probability": "1/2", "destination": "0,0",
+         "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+        {"probability": "1/2", "destination": "1,0",
+         "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
+    {"state": 1, "actions": [
+      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
+       "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
+    {"state": 2, "actions": [
+      {"kind": "move", "robot": 0, "to": "2,0", "interrupt": false,
+       "next": {"state": 3, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
+    {"state": 3, "actions": [
+      {"kind": "compute", "robot": 1, "frame": {"z": "2,0", "mirror": false}, "outcomes": [
+        {"probability": "1/2", "destination": "0,0",
+         "next": {"state": 3, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+        {"probability": "1/2", "destination": "1,0",
+         "next": {"state": 4, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
+    {"state": 4, "actions": [
+      {"kind": "move", "robot": 1, "to": "2,0", "interrupt": false,
+       "next": {"state": 0, "map": {"a": "1,0", "b": "-2,0", "mirror": false}}}]}
+  ]
+})";
+
+// Certificate Q: alg1 with u = alternating in the plane (blind, weak local,
+// rigid).  r0 at a shared location draws (1,0) w.p. 2/3 or (0,1) w.p. 1/3;
+// the second is turned back by the map w -> -i w.  Then r0 walks away and
+// both robots, alone, stay for ever: this part is not strongly connected
+// (alternating u needs more robots), which is the reason a correct listing
+// of the distribution gets.
+const char* const kAlg1 = R"({
+  "format": "ascat-witness/1",
+  "model": {"dimension": 2, "robots": 2, "vision": false, "multiplicity": "weak-local",
+            "moves": "rigid", "min_move": "0"},
+  "algorithm": {"name": "alg1", "params": {"u": "alternating"}},
+  "initial": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}],
+  "prefix": [],
+  "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
+  "states": [
+    {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 1, "robots": [{"l": "0,0", "d": "1,0"}, {"l": "0,0", "d": "0,0"}]},
+    {"id": 2, "robots": [{"l": "1,0", "d": "1,0"}, {"l": "0,0", "d": "0,0"}]}
+  ],
+  "strategy": [
+    {"state": 0, "actions": [
+      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
+        {"probability": "2/3", "destination": "1,0",
+         "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+        {"probability": "1/3", "destination": "0,1",
+         "next": {"state": 1, "map": {"a": "0,-1", "b": "0,0", "mirror": false}}}]}]},
+    {"state": 1, "actions": [
+      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
+       "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
+    {"state": 2, "actions": [
+      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
+        {"probability": "1", "destination": "0,0",
+         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
+      {"kind": "compute", "robot": 1, "frame": {"z": "0,1", "mirror": true}, "outcomes": [
+        {"probability": "1", "destination": "0,0",
+         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]}
+  ]
+})";
+
+Json parse(const char* text) { return Json::parse(text); }
+
+// Json paths into the certificates above.
+Json& action(Json& doc, std::size_t state, std::size_t a) { return doc["strategy"][state]["actions"][a]; }
+
+::testing::AssertionResult rejected_with(const CheckResult& r, const std::string& part) {
+  if (r.valid) return ::testing::AssertionFailure() << "accepted, expected a reason containing '" << part << "'";
+  if (r.reason.find(part) == std::string::npos) {
+    return ::testing::AssertionFailure() << "reason '" << r.reason << "' does not contain '" << part << "'";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult accepted(const CheckResult& r) {
+  if (r.valid) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "rejected: " << r.reason;
+}
+
+std::string input_error(const Json& doc) {
+  try {
+    check_certificate(doc);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// ---------------------------------------------------------------------------
+
+TEST(CertificateCheck, HandBuiltTableCertificateIsValid) {
+  const CheckResult r = check_certificate(parse(kValid));
+  EXPECT_TRUE(accepted(r));
+  EXPECT_EQ(r.states, 5u);
+  EXPECT_EQ(r.actions, 6u);
+  ASSERT_TRUE(r.loop_scale2.has_value());
+  EXPECT_EQ(*r.loop_scale2, 1);
+  EXPECT_FALSE(r.notes.empty());
+}
+
+TEST(CertificateCheck, ValidAlsoWithPositiveMinMoveWhenEveryMoveReachesItsDestination) {
+  Json doc = parse(kValid);
+  doc["model"]["min_move"] = "1";
+  // The prefix move 3 -> 5 and every listed move reach their destination.
+  EXPECT_TRUE(accepted(check_certificate(doc)));
+}
+
+TEST(CertificateCheck, AlteredProbabilitySummingToOneDiffersFromTheAlgorithm) {
+  Json doc = parse(kValid);
+  action(doc, 0, 0)["outcomes"][0]["probability"] = "1/3";
+  action(doc, 0, 0)["outcomes"][1]["probability"] = "2/3";
+  const CheckResult r = check_certificate(doc);
+  EXPECT_TRUE(rejected_with(r, "state 0, action 0 (compute, robot 0): outcomes differ from the algorithm's distribution"));
+}
+
+TEST(CertificateCheck, AlteredProbabilityNotSummingToOne) {
+  Json doc = parse(kValid);
+  action(doc, 2, 1)["outcomes"][1]["probability"] = "1/3";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 2, action 1 (compute, robot 1): outcome probabilities sum to 5/6"));
+}
+
+TEST(CertificateCheck, AlteredDestinationDiffersFromTheAlgorithm) {
+  Json doc = parse(kValid);
+  action(doc, 0, 0)["outcomes"][1]["destination"] = "2,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
+}
+
+TEST(CertificateCheck, UnmergedDestinationsAreRejected) {
+  Json doc = parse(kValid);
+  action(doc, 0, 0)["outcomes"][1]["destination"] = "0,0";
+  action(doc, 0, 0)["outcomes"][1]["next"]["state"] = 0;
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "have the same destination 0,0"));
+}
+
+TEST(CertificateCheck, AlteredMapIsRejected) {
+  Json doc = parse(kValid);
+  action(doc, 1, 0)["next"]["map"]["b"] = "-2,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc),
+                            "state 1, action 0 (move, robot 0): map does not send the successor onto state 2"));
+}
+
+TEST(CertificateCheck, AlteredOutcomeMapIsRejected) {
+  Json doc = parse(kValid);
+  // Mirroring is the identity on the line, but a scale of 2 is not.
+  action(doc, 2, 1)["outcomes"][1]["next"]["map"]["a"] = "2,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc),
+                            "state 2, action 1 (compute, robot 1), outcome 1: map does not send the successor onto state 3"));
+}
+
+TEST(CertificateCheck, AlteredEntryMapIsRejected) {
+  Json doc = parse(kValid);
+  doc["entry"]["map"]["b"] = "-3,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "entry: entry.map does not send the successor onto state 0"));
+}
+
+TEST(CertificateCheck, StopOutsideTheSegmentIsRejected) {
+  Json doc = parse(kValid);
+  action(doc, 1, 0)["to"] = "3/2,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 1, action 0 (move, robot 0): robot 0 stops at 3/2,0, outside"));
+}
+
+TEST(CertificateCheck, InterruptInARigidModelIsRejected) {
+  Json doc = parse(kValid);
+  action(doc, 1, 0)["interrupt"] = true;
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 1, action 0 (move, robot 0): robot 0 is interrupted, but moves are rigid"));
+}
+
+TEST(CertificateCheck, ComputeWhileMovingIsRejected) {
+  Json doc = parse(kValid);
+  Json extra = action(doc, 0, 0);  // r0 computes in S1, where it is moving
+  doc["strategy"][1]["actions"].push_back(extra);
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 1, action 1 (compute, robot 0): robot 0 computes while moving"));
+}
+
+TEST(CertificateCheck, RobotWhoseComputeIsRemovedNeverComputes) {
+  Json doc = parse(kValid);
+  // Remove r1's only compute (state 2, action 1) and the state S3 it leads to.
+  doc["strategy"][2]["actions"].erase(1);
+  doc["strategy"].erase(3);
+  doc["states"].erase(3);
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "robot 1 never computes"));
+}
+
+TEST(CertificateCheck, BrokenClosureIsRejected) {
+  Json doc = parse(kValid);
+  action(doc, 4, 0)["next"]["state"] = 7;
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 4, action 0 (move, robot 0): successor state 7 is not listed"));
+}
+
+TEST(CertificateCheck, NotStronglyConnectedIsRejected) {
+  Json doc = parse(kValid);
+  // A copy of S0 (id 5) that nothing enters.
+  Json s5 = doc["states"][0];
+  s5["id"] = 5;
+  doc["states"].push_back(s5);
+  Json e5 = doc["strategy"][0];
+  e5["state"] = 5;
+  e5["actions"][0]["outcomes"][0]["next"]["state"] = 5;
+  doc["strategy"].push_back(e5);
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "not strongly connected"));
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0 does not reach state 5"));
+}
+
+TEST(CertificateCheck, StateWithoutActionIsRejected) {
+  Json doc = parse(kValid);
+  doc["strategy"][4]["actions"] = Json::array();
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 4 has no action"));
+}
+
+TEST(CertificateCheck, DuplicateStateIdAndUnknownStrategyStateAreRejected) {
+  Json doc = parse(kValid);
+  doc["states"][4]["id"] = 3;
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state id 3 is listed twice"));
+  Json doc2 = parse(kValid);
+  doc2["strategy"][4]["state"] = 9;
+  EXPECT_TRUE(rejected_with(check_certificate(doc2), "strategy entry 4 refers to state 9, which is not listed"));
+}
+
+TEST(CertificateCheck, PrefixOutcomeWithWrongProbabilityIsRejected) {
+  Json doc = parse(kValid);
+  doc["prefix"][0]["outcome"]["probability"] = "1/3";
+  EXPECT_TRUE(rejected_with(check_certificate(doc),
+                            "prefix step 0 (compute, robot 1): outcome probability 1/3 differs from the algorithm's 1/2"));
+}
+
+TEST(CertificateCheck, PrefixOutcomeOfProbabilityZeroIsRejected) {
+  Json doc = parse(kValid);
+  doc["prefix"][0]["outcome"]["destination"] = "2,0";  // d = 7 instead of 5
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "prefix step 0 (compute, robot 1): destination 2,0 has probability 0"));
+}
+
+TEST(CertificateCheck, IllegalPrefixMoveIsRejected) {
+  Json doc = parse(kValid);
+  doc["prefix"][1]["to"] = "6,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "prefix step 1 (move, robot 1): robot 1 stops at 6,0, outside"));
+}
+
+TEST(CertificateCheck, NoSharedLocationIsRejected) {
+  // Robots at 0 and 1: r0 computes with z = -1 and walks to -1, r1 computes
+  // with z = 1 and walks to 2; the maps rescale back.  Strongly connected
+  // and fair, but nobody ever meets.
+  Json doc = Json::parse(R"({
+    "format": "ascat-witness/1",
+    "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none",
+              "moves": "rigid", "min_move": "0"},
+    "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
+    "initial": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}],
+    "prefix": [],
+    "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
+    "states": [
+      {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}]},
+      {"id": 1, "robots": [{"l": "0,0", "d": "-1,0"}, {"l": "1,0", "d": "1,0"}]},
+      {"id": 2, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "2,0"}]}
+    ],
+    "strategy": [
+      {"state": 0, "actions": [
+        {"kind": "compute", "robot": 0, "frame": {"z": "-1,0", "mirror": false}, "outcomes": [
+          {"probability": "1/2", "destination": "0,0", "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+          {"probability": "1/2", "destination": "1,0", "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
+        {"kind": "compute", "robot": 1, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
+          {"probability": "1/2", "destination": "0,0", "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
+          {"probability": "1/2", "destination": "1,0", "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
+      {"state": 1, "actions": [
+        {"kind": "move", "robot": 0, "to": "-1,0", "interrupt": false,
+         "next": {"state": 0, "map": {"a": "1/2,0", "b": "1/2,0", "mirror": false}}}]},
+      {"state": 2, "actions": [
+        {"kind": "move", "robot": 1, "to": "2,0", "interrupt": false,
+         "next": {"state": 0, "map": {"a": "1/2,0", "b": "0,0", "mirror": false}}}]}
+    ]
+  })");
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "no state with a shared location"));
+}
+
+// -- the scale rule -----------------------------------------------------------
+
+TEST(CertificateCheck, NonReachingMoveLongEnoughInConcreteUnitsIsValid) {
+  Json doc = parse(kStopHalfway);
+  EXPECT_TRUE(accepted(check_certificate(doc)));
+  doc["model"]["min_move"] = "1";  // the half-way stop covers exactly 1
+  EXPECT_TRUE(accepted(check_certificate(doc)));
+  doc["entry"]["map"]["a"] = "1/2,0";  // concrete coordinates twice as large: 2 >= 1
+  EXPECT_TRUE(accepted(check_certificate(doc)));
+}
+
+TEST(CertificateCheck, NonReachingMoveTooShortInConcreteUnitsIsRejected) {
+  Json doc = parse(kStopHalfway);
+  doc["model"]["min_move"] = "1";
+  // [0 | 0] is the image of itself under w -> 2w: concretely the half-way
+  // stop then covers only 1/2 < min_move.
+  doc["entry"]["map"]["a"] = "2,0";
+  EXPECT_TRUE(rejected_with(check_certificate(doc),
+                            "state 1, action 0 (move, robot 0): robot 0 moves less than min_move 1 in concrete units"));
+  // With min_move 0 the same certificate is fine.
+  doc["model"]["min_move"] = "0";
+  EXPECT_TRUE(accepted(check_certificate(doc)));
+}
+
+TEST(CertificateCheck, ShrinkingLoopIsValidOnlyWithoutMinMove) {
+  Json doc = parse(kStopHalfway);
+  // [2 | 2] is sent onto [0 | 0] by w -> 3w - 6 as well: the loop then
+  // shrinks the concrete configuration by 3 at every turn.
+  action(doc, 4, 0)["next"]["map"] = Json{{"a", "3,0"}, {"b", "-6,0"}, {"mirror", false}};
+  const CheckResult r = check_certificate(doc);
+  EXPECT_TRUE(accepted(r));
+  ASSERT_TRUE(r.loop_scale2.has_value());
+  EXPECT_EQ(*r.loop_scale2, 9);
+  doc["model"]["min_move"] = "1/100";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "loop scale factor ≠ 1 with min_move > 0"));
+}
+
+TEST(CertificateCheck, GrowingLoopIsReportedAndRejectedWithMinMove) {
+  Json doc = parse(kStopHalfway);
+  action(doc, 4, 0)["next"]["map"] = Json{{"a", "1/2,0"}, {"b", "-1,0"}, {"mirror", false}};
+  const CheckResult r = check_certificate(doc);
+  EXPECT_TRUE(accepted(r));
+  ASSERT_TRUE(r.loop_scale2.has_value());
+  EXPECT_EQ(*r.loop_scale2, Rational(1, 4));
+  doc["model"]["min_move"] = "1";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "loop scale factor ≠ 1 with min_move > 0"));
+}
+
+// -- malformed documents --------------------------------------------------------
+
+TEST(CertificateCheck, MalformedRationalThrowsInputErrorNamingTheField) {
+  Json doc = parse(kValid);
+  action(doc, 0, 0)["outcomes"][1]["probability"] = "1/0";
+  EXPECT_NE(input_error(doc).find("strategy[0].actions[0].outcomes[1].probability"), std::string::npos)
+      << input_error(doc);
+  Json doc2 = parse(kValid);
+  doc2["states"][2]["robots"][1]["l"] = "0;0";
+  EXPECT_NE(input_error(doc2).find("states[2].robots[1].l"), std::string::npos) << input_error(doc2);
+}
+
+TEST(CertificateCheck, StructuralErrorsThrowInputError) {
+  Json doc = parse(kValid);
+  doc["format"] = "ascat-witness/2";
+  EXPECT_NE(input_error(doc).find("format"), std::string::npos);
+
+  doc = parse(kValid);
+  doc.erase("entry");
+  EXPECT_NE(input_error(doc).find("missing field 'entry'"), std::string::npos);
+
+  doc = parse(kValid);
+  doc["algorithm"]["name"] = "nosuch";
+  EXPECT_NE(input_error(doc).find("unknown algorithm 'nosuch'"), std::string::npos);
+
+  doc = parse(kValid);
+  doc["algorithm"]["params"]["speed"] = "3";
+  EXPECT_NE(input_error(doc).find("speed"), std::string::npos);
+
+  doc = parse(kValid);
+  doc["model"]["robots"] = 3;
+  EXPECT_NE(input_error(doc).find("initial: 2 robots, but model.robots is 3"), std::string::npos) << input_error(doc);
+
+  doc = parse(kValid);
+  action(doc, 1, 0)["kind"] = "jump";
+  EXPECT_NE(input_error(doc).find("strategy[1].actions[0].kind"), std::string::npos);
+
+  doc = parse(kValid);
+  action(doc, 1, 0).erase("interrupt");
+  EXPECT_NE(input_error(doc).find("strategy[1].actions[0]: missing field 'interrupt'"), std::string::npos);
+
+  doc = parse(kValid);
+  doc["states"][0]["id"] = "zero";
+  EXPECT_NE(input_error(doc).find("states[0].id"), std::string::npos);
+}
+
+TEST(CertificateCheck, AlgorithmOutsideItsModelIsInvalid) {
+  Json doc = parse(kAlg1);
+  doc["model"]["multiplicity"] = "none";  // alg1 needs the weak local bit
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "algorithm: "));
+}
+
+// -- alg1 (b) ------------------------------------------------------------------
+
+TEST(CertificateCheck, Alg1AlternatingWholeDistributionPassesPointOne) {
+  // The distribution is right everywhere; the certificate fails later, at
+  // strong connectivity (state 1 never returns to the shared location).
+  EXPECT_TRUE(rejected_with(check_certificate(parse(kAlg1)), "not strongly connected"));
+}
+
+TEST(CertificateCheck, Alg1AlternatingListingOnlyOneOutcomeIsRejected) {
+  Json doc = parse(kAlg1);
+  action(doc, 0, 0)["outcomes"].erase(1);
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcome probabilities sum to 2/3"));
+  action(doc, 0, 0)["outcomes"][0]["probability"] = "1";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
+}
+
+TEST(CertificateCheck, Alg1AlternatingSwappedProbabilitiesAreRejected) {
+  Json doc = parse(kAlg1);
+  action(doc, 0, 0)["outcomes"][0]["probability"] = "1/3";
+  action(doc, 0, 0)["outcomes"][1]["probability"] = "2/3";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
+}
+
+TEST(CertificateCheck, Alg1RobotAloneMustStay) {
+  Json doc = parse(kAlg1);
+  // r0 alone at 1 in state 2: the algorithm stays; listing a move is wrong.
+  action(doc, 2, 0)["outcomes"] = action(doc, 0, 0)["outcomes"];
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 2, action 0 (compute, robot 0): outcomes differ"));
+}
+
+TEST(CertificateCheck, InfiniteDistributionCanNeverBeListedWhole) {
+  Json doc = parse(kAlg1);
+  doc["algorithm"]["params"]["u"] = "circle";
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): the algorithm's distribution for this view is infinite"));
+}
+
+TEST(CertificateCheck, PrefixStepOfAnInfiniteDistributionIsFoundFarOut) {
+  // alg1 circle: u(100) = (5100/5101, 101/5101) with probability 2^-101.
+  Json doc = parse(kAlg1);
+  doc["algorithm"]["params"]["u"] = "circle";
+  const Point u100{Rational(5100, 5101), Rational(101, 5101)};
+  const Rational p = power_of_two(-101);
+  doc["prefix"] = Json::array({Json{{"kind", "compute"},
+                                    {"robot", 0},
+                                    {"frame", Json{{"z", "1,0"}, {"mirror", false}}},
+                                    {"outcome", Json{{"probability", format_rational(p)},
+                                                     {"destination", format_point(u100)}}}}});
+  // [0 -> u100 | 0] onto state 1 = [0 -> 1 | 0]: w -> w / u100 = conj(u100) w.
+  doc["entry"] = Json{{"state", 1}, {"map", Json{{"a", format_point(conj(u100))}, {"b", "0,0"}, {"mirror", false}}}};
+  // The prefix passes; the first failure is the infinite distribution of state 0.
+  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): the algorithm's distribution for this view is infinite"));
+
+  Json wrong = doc;
+  wrong["prefix"][0]["outcome"]["probability"] = format_rational(p * 2);
+  EXPECT_TRUE(rejected_with(check_certificate(wrong), "prefix step 0 (compute, robot 0): outcome probability"));
+
+  Json absent = doc;
+  absent["prefix"][0]["outcome"]["destination"] = "3/5,4/5";  // on the circle, t = 1/2 is u(1)...
+  absent["prefix"][0]["outcome"]["probability"] = "1/4";
+  absent["entry"]["map"]["a"] = "3/5,-4/5";
+  EXPECT_TRUE(rejected_with(check_certificate(absent), "state 0, action 0"));  // ... so it is found
+  absent["prefix"][0]["outcome"]["destination"] = "4/5,3/5";  // t = 1/3 is u(2), probability 1/8
+  absent["entry"]["map"]["a"] = "4/5,-3/5";
+  EXPECT_TRUE(rejected_with(check_certificate(absent), "differs from the algorithm's 1/8"));
+  absent["prefix"][0]["outcome"]["destination"] = "-1,0";  // not on the sequence at all
+  absent["entry"]["map"]["a"] = "-1,0";
+  EXPECT_TRUE(rejected_with(check_certificate(absent), "is not among the first 4096 outcomes"));
+}
+
+}  // namespace
+}  // namespace ascat

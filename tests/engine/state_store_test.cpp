@@ -1,0 +1,125 @@
+// The exact state encoding and the store of encodings.
+#include "engine/state_store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace ascat {
+namespace {
+
+Rational q(long n, long d = 1) {
+  Rational r(n, d);
+  r.canonicalize();
+  return r;
+}
+Point pt(long x, long y) { return {q(x), q(y)}; }
+
+Rational big(const char* num, const char* den = "1") {
+  Rational r{mpz_class(num), mpz_class(den)};
+  r.canonicalize();
+  return r;
+}
+
+std::string encode(const Configuration& c) {
+  std::string s;
+  encode_configuration(c, s);
+  return s;
+}
+
+void expect_round_trip(const Configuration& c) {
+  const std::string e = encode(c);
+  EXPECT_EQ(decode_configuration(e, c.size()), c);
+}
+
+TEST(Encoding, RoundTripSmall) {
+  expect_round_trip({{pt(0, 0), pt(0, 0)}});
+  expect_round_trip({{pt(0, 0), pt(1, 0)}, {pt(0, 0), pt(0, 0)}, {Point(q(1, 2), q(-1, 3)), pt(-7, 5)}});
+  expect_round_trip({{pt(0, 0), Point(q(-5, 6), q(7, 10))}, {Point(q(1, 9), q(0)), Point(q(1, 9), q(0))}});
+}
+
+TEST(Encoding, RoundTripBigAndNegative) {
+  // Values around the 61-bit switch between varints and magnitudes, and far beyond.
+  const mpz_class two61 = mpz_class(1) << 61, two62 = mpz_class(1) << 62, two100 = mpz_class(1) << 100;
+  const std::vector<mpz_class> values = {two61 - 1, two61, two61 + 1, two62, two62 + 1, two100, two100 * 3 + 7};
+  for (const mpz_class& z : values) {
+    const Rational a(z), b(-z);
+    expect_round_trip({{pt(0, 0), Point(a, b)}, {Point(b, a), Point(a, a)}});
+    Rational c(z, two62 + 3);  // a big denominator
+    c.canonicalize();
+    expect_round_trip({{pt(0, 0), Point(c, -c)}, {Point(q(1, 3), c), pt(-1, -1)}});
+  }
+  expect_round_trip({{pt(0, 0), Point(big("-123456789012345678901234567890123"), big("1", "98765432109876543210987"))},
+                     {pt(-3, 4), Point(big("-1"), big("5", "340282366920938463463374607431768211456"))}});
+}
+
+TEST(Encoding, RobotZeroLocationIsImplicit) {
+  // Only l0 = origin is skipped: one robot idle at the origin encodes as the
+  // denominator 1 and the two zeros of d0.
+  EXPECT_EQ(encode({{pt(0, 0), pt(0, 0)}}).size(), 3u);
+  EXPECT_EQ(decode_configuration(encode({{pt(0, 0), pt(0, 0)}, {pt(2, 0), pt(2, 0)}}), 2)[1].l, pt(2, 0));
+}
+
+TEST(Encoding, EqualValuesEqualEncodings) {
+  const Configuration a = {{pt(0, 0), Point(q(2, 4), q(0))}, {pt(1, 0), pt(1, 0)}};
+  const Configuration b = {{pt(0, 0), Point(q(1, 2), q(0))}, {pt(1, 0), pt(1, 0)}};
+  EXPECT_EQ(encode(a), encode(b));
+  const Configuration c = {{pt(0, 0), Point(q(1, 2), q(0))}, {pt(1, 0), pt(1, 1)}};
+  EXPECT_NE(encode(a), encode(c));
+  // Appends.
+  std::string s = "xy";
+  encode_configuration(a, s);
+  EXPECT_EQ(s, "xy" + encode(a));
+}
+
+TEST(Encoding, CoordinateBits) {
+  EXPECT_EQ(coordinate_bits({{pt(0, 0), pt(0, 0)}}), 1u);
+  EXPECT_EQ(coordinate_bits({{pt(0, 0), pt(255, 0)}}), 8u);
+  EXPECT_EQ(coordinate_bits({{pt(0, 0), Point(q(1, 1024), q(0))}}), 11u);
+  EXPECT_EQ(coordinate_bits({{pt(0, 0), Point(Rational(mpz_class(1) << 70), q(0))}}), 71u);
+}
+
+TEST(StateStore, InsertAndFind) {
+  StateStore st;
+  EXPECT_EQ(st.size(), 0u);
+  const std::string a = encode({{pt(0, 0), pt(1, 0)}}), b = encode({{pt(0, 0), pt(0, 1)}});
+  EXPECT_FALSE(st.find(a).has_value());
+  EXPECT_EQ(st.insert(a), std::make_pair(StateId{0}, true));
+  EXPECT_EQ(st.insert(b), std::make_pair(StateId{1}, true));
+  EXPECT_EQ(st.insert(a), std::make_pair(StateId{0}, false));
+  EXPECT_EQ(st.insert(std::string(a)), std::make_pair(StateId{0}, false));
+  EXPECT_EQ(st.find(b), std::optional<StateId>(1));
+  EXPECT_EQ(st.encoding(0), a);
+  EXPECT_EQ(st.encoding(1), b);
+  EXPECT_EQ(st.size(), 2u);
+  EXPECT_GT(st.memory_bytes(), 0u);
+  // The empty encoding is a value like any other.
+  EXPECT_EQ(st.insert("").first, 2u);
+  EXPECT_EQ(st.find(""), std::optional<StateId>(2));
+}
+
+TEST(StateStore, HundredThousandInserts) {
+  StateStore st;
+  constexpr long N = 100000;
+  auto config = [](long i) {
+    return Configuration{{pt(0, 0), Point(q(i, 7), q(-i))}, {pt(i % 13, 1), pt(i % 13, 1)}};
+  };
+  for (long i = 0; i < N; ++i) {
+    const auto [id, fresh] = st.insert(encode(config(i)));
+    ASSERT_TRUE(fresh) << i;
+    ASSERT_EQ(id, static_cast<StateId>(i));
+  }
+  EXPECT_EQ(st.size(), static_cast<std::size_t>(N));
+  for (long i = 0; i < N; i += 997) {
+    const std::string e = encode(config(i));
+    EXPECT_EQ(st.find(e), std::optional<StateId>(static_cast<StateId>(i)));
+    EXPECT_EQ(st.insert(e), std::make_pair(static_cast<StateId>(i), false));
+    EXPECT_EQ(decode_configuration(st.encoding(static_cast<StateId>(i)), 2), config(i));
+  }
+  EXPECT_FALSE(st.find(encode(config(N))).has_value());
+  EXPECT_EQ(st.size(), static_cast<std::size_t>(N));
+}
+
+}  // namespace
+}  // namespace ascat
