@@ -100,6 +100,9 @@ int run_search(const std::vector<std::string>& args) {
   po.scales = parse_rational_list("scales", vm["scales"].as<std::string>());
   po.fractions = parse_rational_list("fractions", vm["fractions"].as<std::string>());
   for (const Rational& q : po.scales) if (q <= 0) throw InputError("--scales must be positive");
+  for (const Rational& q : po.fractions) {
+    if (q <= 0 || q >= 1) throw InputError("--fractions must lie strictly between 0 and 1, not " + format_rational(q));
+  }
   const bool delta = sgn(s.model.min_move) > 0;
   Quotient quotient = delta ? Quotient::translation : Quotient::similarity;
   if (vm.count("quotient")) quotient = parse_quotient(vm["quotient"].as<std::string>());
@@ -259,7 +262,7 @@ int run_search(const std::vector<std::string>& args) {
             << "limits: max-states " << lim.max_states << ", max-depth "
             << (vm.count("max-depth") ? std::to_string(lim.max_depth) : std::string("none")) << ", max-coord-bits "
             << lim.max_coord_bits << ", max-outcomes " << s.expansion.max_outcomes << ", time-limit "
-            << (lim.time_limit > 0 ? std::to_string(lim.time_limit) + " s" : std::string("none")) << ", memory-limit "
+            << (lim.time_limit > 0 ? (std::ostringstream() << lim.time_limit << " s").str() : std::string("none")) << ", memory-limit "
             << (lim.memory_limit_mb ? std::to_string(lim.memory_limit_mb) + " MiB" : std::string("none")) << "\n"
             << "states: " << st.states << " (expanded " << st.expanded << "), actions: " << st.actions
             << ", transitions: " << st.transitions << "\n";

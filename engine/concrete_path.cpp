@@ -88,7 +88,7 @@ ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configu
                               {"frame", to_json(step.frame)},
                               {"outcome", Json{{"probability", to_json(o.probability)},
                                                {"destination", to_json(o.destination)},
-                                               {"coins", to_json(o.coins)}}}});
+                                               {"coins", count_to_json(o.coins)}}}});
     } else {
       const auto& mv = std::get<MoveStep>(ea.action.step);
       const MoveStep step{mv.robot, cp.map.inverse().apply(mv.to), mv.interrupt};

@@ -20,7 +20,7 @@ std::string to_string(StopReason r) {
     case StopReason::time_limit: return "time-limit";
     case StopReason::memory_limit: return "memory-limit";
     case StopReason::interrupted: return "interrupted";
-    case StopReason::goal: return "answered (the question was settled before the limits)";
+    case StopReason::goal: return "answered";
   }
   return "?";
 }
@@ -44,8 +44,9 @@ bool ExpandedAction::escape() const {
   return false;
 }
 
-std::vector<ExpandedAction> Explorer::expand(
-    const Configuration& c, const std::function<std::optional<StateId>(const std::string&)>& id_of) const {
+std::vector<ExpandedAction> Explorer::expand(const Configuration& c,
+                                             const std::function<std::optional<StateId>(const std::string&)>& id_of,
+                                             bool with_maps) const {
   std::vector<ExpandedAction> out;
   // Different frames often yield the same action (same robot, same chance
   // outcomes onto the same states): keep the first, so that the graph has
@@ -53,19 +54,19 @@ std::vector<ExpandedAction> Explorer::expand(
   using Key = std::tuple<int, bool, std::vector<std::pair<long long, Rational>>, Rational>;
   std::set<Key> seen;
   std::string enc;
-  for (GeneratedAction& a : gen_.actions(c)) {
+  std::vector<GeneratedAction> generated = gen_.actions(c);
+  out.reserve(generated.size());
+  for (GeneratedAction& a : generated) {
     ExpandedAction e;
     std::vector<std::pair<long long, Rational>> key;
+    e.targets.reserve(a.outcomes.size());
+    key.reserve(a.outcomes.size());
     for (const GeneratedOutcome& o : a.outcomes) {
-      Canonical can = canonical_form(o.successor, quotient_);
       std::optional<StateId> id;
-      if (coordinate_bits(can.configuration) <= limits_.max_coord_bits) {
-        enc.clear();
-        encode_configuration(can.configuration, enc);
-        id = id_of(enc);
-      }
+      enc.clear();
+      if (encode_canonical(o.successor, quotient_, enc) <= limits_.max_coord_bits) id = id_of(enc);
       e.targets.push_back(id);
-      e.maps.push_back(can.map);
+      if (with_maps) e.maps.push_back(canonical_form(o.successor, quotient_).map);
       key.emplace_back(id ? static_cast<long long>(*id) : -1LL, o.probability);
     }
     std::sort(key.begin(), key.end());
@@ -78,7 +79,7 @@ std::vector<ExpandedAction> Explorer::expand(
 }
 
 std::vector<ExpandedAction> Explorer::expand_stored(StateId id) const {
-  return expand(state(id), [this](const std::string& e) { return store_.find(e); });
+  return expand(state(id), [this](const std::string& e) { return store_.find(e); }, true);
 }
 
 void Explorer::pad_graph() {
@@ -158,7 +159,7 @@ void Explorer::explore(const Configuration& start,
     current_depth = depth[next];
     stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, current_depth);
     const Configuration c = state(next);
-    std::vector<ExpandedAction> acts = expand(c, id_of);
+    std::vector<ExpandedAction> acts = expand(c, id_of, false);
     bool reached = false;
     for (const ExpandedAction& a : acts) {
       ActionInfo info;

@@ -55,7 +55,7 @@ struct ExplorationStats {
 struct ExpandedAction {
   GeneratedAction action;
   std::vector<std::optional<StateId>> targets;
-  std::vector<Similarity> maps;
+  std::vector<Similarity> maps;  ///< filled by expand_stored() only
   bool escape() const;
 };
 
@@ -90,8 +90,11 @@ public:
 
 private:
   void pad_graph();
+  /// `with_maps`: also compute the canonical maps (the search itself only
+  /// needs the target ids; certificates and paths need the maps).
   std::vector<ExpandedAction> expand(const Configuration& c,
-                                     const std::function<std::optional<StateId>(const std::string&)>& id_of) const;
+                                     const std::function<std::optional<StateId>(const std::string&)>& id_of,
+                                     bool with_maps) const;
 
   const SuccessorGenerator& gen_;
   Quotient quotient_;

@@ -20,6 +20,11 @@ Json to_json(const Configuration& c) {
 Json to_json(const Similarity& s) {
   return Json{{"a", to_json(s.a)}, {"b", to_json(s.b)}, {"mirror", s.mirrored()}};
 }
+Json count_to_json(const Rational& q) {
+  if (q.get_den() == 1 && mpz_fits_slong_p(q.get_num_mpz_t())) return q.get_num().get_si();
+  return q.get_d();
+}
+
 Json to_json(const Frame& f) { return Json{{"z", to_json(f.z)}, {"mirror", f.mirrored()}}; }
 
 Json model_to_json(const Model& m, int robots) {

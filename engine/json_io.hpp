@@ -22,6 +22,9 @@ Json to_json(const Robot& r);
 Json to_json(const Configuration& c);
 Json to_json(const Similarity& s);
 Json to_json(const Frame& f);
+/// An informational count (WITNESS.md `coins`): a JSON number, an integer
+/// when the value is one, otherwise its nearest double (never read back).
+Json count_to_json(const Rational& q);
 /// The certificate's `model` object (robots = n).
 Json model_to_json(const Model& m, int robots);
 

@@ -27,11 +27,15 @@ std::uint64_t get_varint(std::string_view b, std::size_t& pos) {
 // Small integers (|z| < 2^61) are stored as varint(zigzag(z) << 1); larger
 // ones as varint((bytes << 1) | 1), a sign byte and the magnitude.  The
 // encoding of a value is unique, which the store relies on.
+/// Precondition: |v| < 2^61.
+void put_small(std::string& out, long v) {
+  const std::uint64_t zig = v < 0 ? (static_cast<std::uint64_t>(-(v + 1)) << 1) | 1 : static_cast<std::uint64_t>(v) << 1;
+  put_varint(out, zig << 1);
+}
+
 void put_integer(std::string& out, const mpz_class& z) {
   if (mpz_sizeinbase(z.get_mpz_t(), 2) <= 61) {
-    const long v = z.get_si();
-    const std::uint64_t zig = v < 0 ? (static_cast<std::uint64_t>(-(v + 1)) << 1) | 1 : static_cast<std::uint64_t>(v) << 1;
-    put_varint(out, zig << 1);
+    put_small(out, z.get_si());
     return;
   }
   const std::size_t n = (mpz_sizeinbase(z.get_mpz_t(), 2) + 7) / 8;
@@ -120,6 +124,127 @@ std::size_t coordinate_bits(const Configuration& c) {
     }
   }
   return bits;
+}
+
+namespace {
+
+using i128 = __int128;
+using u128 = unsigned __int128;
+
+u128 abs128(i128 v) { return v < 0 ? static_cast<u128>(-v) : static_cast<u128>(v); }
+
+u128 gcd128(u128 a, u128 b) {
+  while (b != 0) {
+    const u128 t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+constexpr i128 kInputLimit = static_cast<i128>(1) << 61;
+
+/// The integer fast path of encode_canonical: false when a value leaves the
+/// ranges below, in which case nothing has been appended.  Points are taken
+/// over a common denominator D as Gaussian integers X (|parts| < 2^61).  The
+/// canonical map w -> (w - x0)/(x1 - x0) sends X to (X - X0) conj(Delta) / N
+/// with Delta = X1 - X0 and N = |Delta|^2 (D cancels), and the mirrored map
+/// to the conjugate; the translation sends X to (X - X0) / D.  All of that is
+/// exact in 128 bits (|products| < 2^125).  Dividing numerators and N by
+/// their gcd gives exactly the common denominator and numerators that
+/// encode_configuration writes for the reduced rationals.
+bool encode_canonical_fast(const Configuration& c, Quotient q, std::string& out, std::size_t& bits) {
+  const std::size_t m = 2 * c.size();
+  // Common denominator.
+  i128 den = 1;
+  auto fits = [](const mpz_class& z) { return mpz_fits_slong_p(z.get_mpz_t()) != 0; };
+  for (const Robot& r : c) {
+    for (const Point* p : {&r.l, &r.d}) {
+      for (const Rational* v : {&p->x, &p->y}) {
+        if (!fits(v->get_den())) return false;
+        const i128 d = v->get_den().get_si();
+        den = den / static_cast<i128>(gcd128(static_cast<u128>(den), static_cast<u128>(d))) * d;
+        if (den >= kInputLimit) return false;
+      }
+    }
+  }
+  i128 xs[64], ys[64];
+  if (m > 32) return false;
+  for (std::size_t i = 0; i < m; ++i) {
+    const Point& p = (i % 2 == 0) ? c[i / 2].l : c[i / 2].d;
+    if (!fits(p.x.get_num()) || !fits(p.y.get_num())) return false;
+    xs[i] = static_cast<i128>(p.x.get_num().get_si()) * (den / p.x.get_den().get_si());
+    ys[i] = static_cast<i128>(p.y.get_num().get_si()) * (den / p.y.get_den().get_si());
+    if (abs128(xs[i]) >= static_cast<u128>(kInputLimit) || abs128(ys[i]) >= static_cast<u128>(kInputLimit)) return false;
+  }
+  std::size_t first = m;
+  for (std::size_t i = 1; i < m; ++i) {
+    if (xs[i] != xs[0] || ys[i] != ys[0]) { first = i; break; }
+  }
+  i128 vx[64], vy[64];
+  i128 n;
+  if (first == m || q == Quotient::translation) {
+    for (std::size_t i = 0; i < m; ++i) { vx[i] = xs[i] - xs[0]; vy[i] = ys[i] - ys[0]; }
+    n = den;
+  } else {
+    const i128 dx = xs[first] - xs[0], dy = ys[first] - ys[0];
+    n = dx * dx + dy * dy;
+    bool seen_im = false, mirror = false;
+    for (std::size_t i = 0; i < m; ++i) {
+      const i128 wx = xs[i] - xs[0], wy = ys[i] - ys[0];
+      // (wx + i wy)(dx - i dy)
+      vx[i] = wx * dx + wy * dy;
+      vy[i] = wy * dx - wx * dy;
+      // The mirrored image is the conjugate: it is smaller exactly when the
+      // first non-zero imaginary part (in the order lx0, ly0, dx0, ...) is
+      // positive.  Ties keep the direct image.
+      if (!seen_im && vy[i] != 0) { seen_im = true; mirror = vy[i] > 0; }
+    }
+    if (q == Quotient::similarity && mirror) {
+      for (std::size_t i = 0; i < m; ++i) vy[i] = -vy[i];
+    }
+  }
+  u128 g = static_cast<u128>(n);
+  for (std::size_t i = 0; i < m && g != 1; ++i) g = gcd128(gcd128(g, abs128(vx[i])), abs128(vy[i]));
+  const i128 gi = static_cast<i128>(g);
+  const i128 nd = n / gi;
+  constexpr i128 kSmall = static_cast<i128>(1) << 61;
+  if (nd >= kSmall) return false;
+  for (std::size_t i = 0; i < m; ++i) {
+    vx[i] /= gi;
+    vy[i] /= gi;
+    if (abs128(vx[i]) >= static_cast<u128>(kSmall) || abs128(vy[i]) >= static_cast<u128>(kSmall)) return false;
+  }
+  // Bits as coordinate_bits() counts them: each coordinate reduced alone.
+  auto bitlen = [](u128 v) {
+    std::size_t b = 0;
+    while (v != 0) { ++b; v >>= 1; }
+    return b;
+  };
+  bits = 1;
+  for (std::size_t i = 0; i < m; ++i) {
+    for (const i128 v : {vx[i], vy[i]}) {
+      const u128 gv = gcd128(abs128(v), static_cast<u128>(nd));
+      bits = std::max({bits, bitlen(abs128(v) / gv), bitlen(static_cast<u128>(nd) / gv)});
+    }
+  }
+  put_small(out, static_cast<long>(nd));
+  for (std::size_t i = 1; i < m; ++i) {
+    // l0 (index 0) is the origin and is skipped, as in encode_configuration.
+    put_small(out, static_cast<long>(vx[i]));
+    put_small(out, static_cast<long>(vy[i]));
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out) {
+  std::size_t bits = 0;
+  if (encode_canonical_fast(c, q, out, bits)) return bits;
+  const Canonical can = canonical_form(c, q);
+  encode_configuration(can.configuration, out);
+  return coordinate_bits(can.configuration);
 }
 
 StateStore::StateStore() : offsets_{0}, slots_(1024, 0) {}

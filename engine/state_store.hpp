@@ -4,6 +4,7 @@
 /// exact byte strings in one arena, with ids handed out in insertion order
 /// (Storm's split: the store knows nothing of the model).
 
+#include "geometry/canonical_form.hpp"
 #include "geometry/configuration.hpp"
 
 #include <cstdint>
@@ -21,6 +22,12 @@ using StateId = std::uint32_t;
 /// the origin in every canonical form and is skipped), each as a zigzag
 /// varint, or a length-prefixed magnitude when it does not fit in 62 bits.  Precondition: c[0].l is the origin.  Cost: O(n) gcd/lcm.
 void encode_configuration(const Configuration& c, std::string& out);
+
+/// The encoding of canonical_form(c, q).configuration, byte for byte, and
+/// its coordinate_bits(); computed in 64/128-bit integers when every value
+/// fits (the common case: no allocation), by the exact rational path
+/// otherwise.  Appends to `out`.  Cost: O(n).
+std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out);
 
 /// Inverse of encode_configuration for `n` robots.
 Configuration decode_configuration(std::string_view bytes, std::size_t n);

@@ -2,20 +2,32 @@
 
 #include "engine/model_rules.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace ascat {
 
 std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c) const {
   std::vector<GeneratedAction> out;
+  // Actions hold exact rationals, whose moves are not noexcept: a vector
+  // would copy them on every reallocation, so reserve generously.
+  out.reserve(64 * c.size());
   for (std::size_t k = 0; k < c.size(); ++k) {
     const int robot = static_cast<int>(k);
     if (c[k].idle()) {
+      std::vector<std::pair<View, std::vector<Distribution>>> cache;
       for (const Frame& f : propose_frames(c, model_, algorithm_, robot, proposals_, expansion_)) {
         const LookCompute lc{robot, f};
         assert(!check_look_compute(c, model_, lc));
         const View v = view_of(c, model_, robot, f);
-        std::vector<Distribution> alts = algorithm_.alternatives(v, expansion_);
+        // Many frames give the same view (every frame, for a blind robot):
+        // ask the algorithm once per distinct view of this robot.
+        const auto hit = std::find_if(cache.begin(), cache.end(), [&](const auto& e) {
+          return e.first.others_here == v.others_here && e.first.occupied == v.occupied;
+        });
+        const std::size_t slot = static_cast<std::size_t>(hit - cache.begin());
+        if (slot == cache.size()) cache.emplace_back(v, algorithm_.alternatives(v, expansion_));
+        std::vector<Distribution> alts = cache[slot].second;
         if (proposals_.set == ProposalSet::extended) {
           // The scheduler's own suggestions for algorithms that leave it a
           // choice of point: the points of interest, in the robot's frame.
@@ -25,6 +37,7 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
         }
         for (std::size_t i = 0; i < alts.size(); ++i) {
           GeneratedAction a{lc, i, {}, alts[i].residual};
+          a.outcomes.reserve(alts[i].outcomes.size());
           for (const Outcome& o : alts[i].outcomes) {
             Configuration s = c;
             apply_look_compute(s, lc, o.destination);

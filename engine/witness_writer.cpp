@@ -187,7 +187,7 @@ Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t co
           const GeneratedOutcome& o = ea.action.outcomes[t];
           outs.push_back(Json{{"probability", to_json(o.probability)},
                               {"destination", to_json(o.destination)},
-                              {"coins", to_json(o.coins)},
+                              {"coins", count_to_json(o.coins)},
                               {"next", similarity_ref(id.at(*ea.targets[t]), ea.maps[t])}});
           edges.emplace_back(s, *ea.targets[t], ea.maps[t].scale2());
         }

@@ -19,6 +19,18 @@ struct Point {
   Point() = default;
   Point(Rational x_, Rational y_) : x(std::move(x_)), y(std::move(y_)) {}
   explicit Point(long x_) : x(x_), y(0) {}
+  // mpq_class's move constructor is not noexcept (it re-initialises the
+  // source), so containers of points would copy on reallocation.  Swapping
+  // with freshly initialised values cannot throw in GMP >= 6.2 (mpq_init no
+  // longer allocates), which makes a noexcept move honest.
+  Point(const Point&) = default;
+  Point& operator=(const Point&) = default;
+  Point(Point&& o) noexcept { x.swap(o.x); y.swap(o.y); }
+  Point& operator=(Point&& o) noexcept {
+    x.swap(o.x);
+    y.swap(o.y);
+    return *this;
+  }
 
   bool is_zero() const { return sgn(x) == 0 && sgn(y) == 0; }
   bool is_real() const { return sgn(y) == 0; }

@@ -188,7 +188,7 @@ TEST(Explorer, GoalStopsTheSearch) {
   EXPECT_EQ(ex.stats().stop, StopReason::goal);
   EXPECT_GE(ex.stats().expanded, 2u);  // the start has computes only
   expect_well_formed(ex);
-  EXPECT_EQ(to_string(StopReason::goal), "goal reached");
+  EXPECT_EQ(to_string(StopReason::goal), "answered");
   EXPECT_EQ(to_string(StopReason::max_states), "max-states");
 }
 

@@ -121,5 +121,40 @@ TEST(StateStore, HundredThousandInserts) {
   EXPECT_EQ(st.size(), static_cast<std::size_t>(N));
 }
 
+// The integer fast path must write exactly the bytes of the exact path
+// (canonical_form + encode_configuration), or one state would get two ids.
+// Random configurations with small and with huge coordinates (the latter
+// take the exact fallback), in every quotient.
+TEST(EncodeCanonical, FastPathAgreesWithExactPath) {
+  std::uint64_t seed = 12345;
+  auto next = [&]() {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<long>((seed >> 33) % 41) - 20;
+  };
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t n = 1 + static_cast<std::size_t>(trial % 5);
+    Configuration c(n);
+    for (Robot& r : c) {
+      const long dl = 1 + (next() + 20) % 7, dd = 1 + (next() + 20) % 5;
+      r.l = Point(q(next(), dl), q(next(), dl));
+      r.d = (trial % 3 == 0) ? r.l : Point(q(next(), dd), q(next(), 1));
+    }
+    if (trial % 7 == 0) c[0].d = c[0].l;  // x1 further down the list
+    if (trial % 11 == 0) {
+      for (Robot& r : c) r = c[0];  // all at one point
+    }
+    if (trial % 13 == 0) c.back().d = Point(Rational(mpz_class("123456789012345678901234567")), q(1, 3));
+    for (Quotient quo : {Quotient::similarity, Quotient::direct_similarity, Quotient::translation}) {
+      std::string fast;
+      const std::size_t bits = encode_canonical(c, quo, fast);
+      const Canonical can = canonical_form(c, quo);
+      std::string exact;
+      encode_configuration(can.configuration, exact);
+      ASSERT_EQ(fast, exact) << "trial " << trial << " quotient " << to_string(quo);
+      ASSERT_EQ(bits, coordinate_bits(can.configuration)) << "trial " << trial;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ascat
