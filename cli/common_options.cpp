@@ -1,5 +1,6 @@
 #include "cli/common_options.hpp"
 
+#include "engine/start.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
@@ -35,6 +36,18 @@ Setup resolve_setup(const po::variables_map& vm) {
   AlgorithmSpec spec;
   spec.name = vm["algorithm"].as<std::string>();
   s.robots = vm["robots"].as<int>();
+  if (vm["robots"].defaulted() && vm.count("start")) {
+    // Stacks and start files say how many robots there are; --robots then
+    // only has to agree when it is given.
+    const std::string start = vm["start"].as<std::string>();
+    if (start.rfind("stacks:", 0) == 0 || start.find(".json") != std::string::npos ||
+        start.find('/') != std::string::npos) {
+      Model any;
+      any.dimension = 2;
+      Rng unused(0);
+      s.robots = static_cast<int>(make_start(start, 0, any, unused).size());
+    }
+  }
   if (s.robots < 1 || s.robots > 1000) throw InputError("--robots must be between 1 and 1000");
   spec.robots = s.robots;
   for (const char* p : {"u", "weights", "outcomes"}) {

@@ -81,6 +81,7 @@ int run_search(const std::vector<std::string>& args) {
       ("proposals", po::value<std::string>()->default_value("extended"), "basic|extended")
       ("scales", po::value<std::string>()->default_value("none"), "extended: extra frame scales, e.g. 2,1/2")
       ("fractions", po::value<std::string>()->default_value("none"), "extended: extra stops at these fractions of the way, e.g. 1/2,1/3")
+      ("active", po::value<std::string>(), "safe-zone/new-multiplicity: only these robots act, e.g. 0,2 (a path needs no fairness)")
       ("quotient", po::value<std::string>(), "similarity|direct-similarity|translation (default: similarity; translation when --min-move > 0)")
       ("max-states", po::value<std::size_t>()->default_value(2000000), "states stored at most")
       ("max-depth", po::value<std::size_t>(), "breadth-first depth explored at most")
@@ -102,6 +103,17 @@ int run_search(const std::vector<std::string>& args) {
   for (const Rational& q : po.scales) if (q <= 0) throw InputError("--scales must be positive");
   for (const Rational& q : po.fractions) {
     if (q <= 0 || q >= 1) throw InputError("--fractions must lie strictly between 0 and 1, not " + format_rational(q));
+  }
+  if (vm.count("active")) {
+    if (question == Question::scatter) {
+      throw InputError("--active restricts the scheduler to some robots: fairness needs all of them for --question scatter");
+    }
+    for (const Rational& r : parse_rational_list("active", vm["active"].as<std::string>())) {
+      if (r.get_den() != 1 || r < 0 || r >= s.robots) {
+        throw InputError("--active: '" + format_rational(r) + "' is not a robot index below " + std::to_string(s.robots));
+      }
+      po.active.push_back(static_cast<int>(r.get_num().get_si()));
+    }
   }
   const bool delta = sgn(s.model.min_move) > 0;
   Quotient quotient = delta ? Quotient::translation : Quotient::similarity;
@@ -258,6 +270,10 @@ int run_search(const std::vector<std::string>& args) {
             << "robots: " << s.robots << ", start: " << start_spec << "\n"
             << "proposals: " << to_string(po.set);
   if (po.set == ProposalSet::extended) std::cout << " (scales " << join(po.scales) << ", fractions " << join(po.fractions) << ")";
+  if (!po.active.empty()) {
+    std::cout << ", active robots:";
+    for (int r : po.active) std::cout << " " << r;
+  }
   std::cout << ", quotient: " << to_string(quotient) << "\n"
             << "limits: max-states " << lim.max_states << ", max-depth "
             << (vm.count("max-depth") ? std::to_string(lim.max_depth) : std::string("none")) << ", max-coord-bits "

@@ -14,6 +14,10 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
   out.reserve(64 * c.size());
   for (std::size_t k = 0; k < c.size(); ++k) {
     const int robot = static_cast<int>(k);
+    if (!proposals_.active.empty() &&
+        std::find(proposals_.active.begin(), proposals_.active.end(), robot) == proposals_.active.end()) {
+      continue;
+    }
     if (c[k].idle()) {
       std::vector<std::pair<View, std::vector<Distribution>>> cache;
       for (const Frame& f : propose_frames(c, model_, algorithm_, robot, proposals_, expansion_)) {

@@ -25,6 +25,9 @@ struct ProposalOptions {
   ProposalSet set = ProposalSet::extended;
   std::vector<Rational> scales;                  ///< extended: extra frames z*s
   std::vector<Rational> fractions;  ///< extended: stops at l + f (d - l), 0 < f < 1
+  /// Robots the scheduler may activate (empty: all).  Only sound for
+  /// reachability questions, where a finite path needs no fairness.
+  std::vector<int> active;
 };
 
 /// Points of interest of a configuration: every l_i and d_i, sorted and

@@ -517,6 +517,25 @@ TEST(SearchCli, SafeZoneQuestion) {
   EXPECT_EQ(j.at("complete"), true);
 }
 
+// The introduction's ASYNC example for dp09: from two stacks of 2 and 3
+// robots, two robots of different stacks come to share a location.  Only
+// robots 0 (first stack) and 2 (second stack) act: a path needs no fairness,
+// and the other robots stay visible where they are.
+TEST(SearchCli, Dp09NewMultiplicityFromStacksOfTwoAndThree) {
+  const std::string cmd =
+      "search --algorithm dp09 --start stacks:2,3 --question new-multiplicity --active 0,2";
+  const Json j = search_json(cmd);
+  EXPECT_EQ(j.at("verdict"), "counterexample");
+  ASSERT_TRUE(j.contains("path")) << j.dump();
+  // Replay the path: the last step makes robots of both stacks meet.
+  const Json& path = j.at("path");
+  ASSERT_GE(path.size(), 4u);
+  EXPECT_EQ(path.back().at("kind"), "move");
+  // --active is refused for the fairness question.
+  const Result bad = run("search --algorithm dp09 --start stacks:2,3 --active 0,2");
+  EXPECT_EQ(bad.status, 2) << show("--active with scatter", bad);
+}
+
 // ---------------------------------------------------------------------------
 // 14: verify rejects tampered certificates.
 
