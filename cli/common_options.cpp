@@ -17,6 +17,7 @@ void add_algorithm_options(po::options_description& d) {
       ("u", po::value<std::string>(), "alg1: u sequence circle|alternating|periodic:x,y;x,y;...")
       ("weights", po::value<std::string>(), "alg1: geometric (exact) | inverse-square (simulation only)")
       ("outcomes", po::value<std::string>(), "table: distribution \"p:x,y;p:x,y;...\"")
+      ("candidates", po::value<std::string>(), "dp09: basic|pairs")
       ("robots", po::value<int>()->default_value(3), "number of robots")
       ("max-outcomes", po::value<std::size_t>()->default_value(32),
        "outcomes enumerated of an infinite distribution (the rest is residual mass)");
@@ -50,7 +51,7 @@ Setup resolve_setup(const po::variables_map& vm) {
   }
   if (s.robots < 1 || s.robots > 1000) throw InputError("--robots must be between 1 and 1000");
   spec.robots = s.robots;
-  for (const char* p : {"u", "weights", "outcomes"}) {
+  for (const char* p : {"u", "weights", "outcomes", "candidates"}) {
     if (vm.count(p)) spec.params[p] = vm[p].as<std::string>();
   }
   s.algorithm = make_algorithm(spec);
