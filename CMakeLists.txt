@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Before CGAL: CGAL's CMake files define BUILD_TESTING OFF when nobody has.
+include(CTest)
+
 # CGAL brings GMP/GMPXX and defines CGAL_USE_GMPXX, which makes
 # CGAL::Exact_rational an alias of mpq_class.  Every target that includes a
 # CGAL header must link CGAL::CGAL, otherwise the alias differs between files.
@@ -17,8 +20,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options graph)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-
-include(CTest)
 
 add_subdirectory(geometry)
 add_subdirectory(algorithms)
