@@ -22,7 +22,7 @@ demo: build
 	@./scripts/demo.sh $(BUILD)
 
 test: build
-	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j$(JOBS)
 
 bench: build
 	@$(BUILD)/bench/ascat_bench
