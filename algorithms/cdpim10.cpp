@@ -1,7 +1,7 @@
 #include "algorithms/cdpim10.hpp"
 
 #include "geometry/errors.hpp"
-#include "geometry/rational_sqrt.hpp"
+#include "algorithms/voronoi_choices.hpp"
 
 #include <algorithm>
 #include <string>
@@ -10,52 +10,27 @@ namespace ascat {
 
 namespace {
 
-// The k-th direction: a rational point of the unit circle in the plane, a
-// point of [-1, 1] \ {0} on the line.  Pairwise distinct for distinct k.
-Point direction(std::size_t k, int dimension) {
-  if (dimension == 1) {
-    const Rational x(1, static_cast<unsigned long>(k / 2 + 1));
-    return k % 2 == 0 ? Point(x, Rational(0)) : Point(Rational(-x), Rational(0));
-  }
-  const Rational t(1, static_cast<unsigned long>(k + 1));
-  const Rational d = 1 + t * t;
-  return {(1 - t * t) / d, 2 * t / d};
-}
-
-long ceil_log2(std::size_t k) {
-  long b = 0;
-  while ((std::size_t{1} << b) < k) ++b;
-  return b;
-}
-
 class Cdpim10 final : public Algorithm {
 public:
   explicit Cdpim10(int n) : n_(n) {}
 
   AlgorithmSpec spec() const override { return {"cdpim10", {}, n_}; }
 
-  Requirements requirements() const override {
-    Requirements r;
-    r.dimensions = {1, 2};
-    r.vision = Vision::locations;
-    r.multiplicity = Multiplicity::none;
-    r.defaults = Model{2, Vision::locations, Multiplicity::none, Moves::rigid, Rational(0)};
-    return r;
-  }
+  Requirements requirements() const override { return voronoi_requirements(); }
 
   std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
     // A robot whose bit says it is alone stays; without the bit it cannot
     // know and draws, as in the original SSYNC algorithm.
     if (view.others_here.has_value() && !*view.others_here) return {stay()};
-    const Rational s = radius(view.occupied.value());
+    const Rational s = voronoi_radius(view);
     const std::size_t count = static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_);
     // Why strictly inside the Voronoi cell V = {x : |x| < |x - q|, q in O}:
     // |s u(k)| = s |u(k)| <= s <= m/3 (s^2 <= m^2/9 by sqrt_lower_bound), and
     // for q in O, |x - q| >= |q| - |x| >= m - m/3 > m/3 >= |x|.
     const Rational p(1, static_cast<unsigned long>(count));
-    const Rational coins(ceil_log2(count));
+    const Rational coins(coins_for_uniform(count));
     Distribution d;
-    for (std::size_t k = 0; k < count; ++k) add_merged(d, {p, s * direction(k, view.dimension), coins});
+    for (std::size_t k = 0; k < count; ++k) add_merged(d, {p, s * voronoi_direction(k, view.dimension), coins});
     return {d};
   }
 
@@ -63,16 +38,6 @@ private:
   // s <= m/3 with m the distance to the nearest other occupied location;
   // 1 (the frame's unit) when there is none, since the cell is then the
   // whole space.
-  static Rational radius(const std::vector<Point>& occupied) {
-    bool any = false;
-    Rational m2(0);
-    for (const Point& q : occupied) {
-      if (q.is_zero()) continue;
-      if (!any || norm2(q) < m2) m2 = norm2(q);
-      any = true;
-    }
-    return any ? sqrt_lower_bound(m2 / 9) : Rational(1);
-  }
 
   int n_;
 };

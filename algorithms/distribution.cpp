@@ -21,6 +21,12 @@ void add_merged(Distribution& d, const Outcome& o) {
   d.outcomes.push_back(o);
 }
 
+long coins_for_uniform(std::size_t k) {
+  long b = 0;
+  while ((std::size_t{1} << b) < k) ++b;
+  return b;
+}
+
 Distribution stay() {
   Distribution d;
   d.outcomes.push_back({Rational(1), Point{}, Rational(0)});

@@ -36,6 +36,10 @@ struct Distribution {
 /// (probabilities add; coins become the probability-weighted mean).
 void add_merged(Distribution& d, const Outcome& o);
 
+/// ceil(log2 k): the fair coins that index a uniform choice among k
+/// outcomes (the informational coin count of such a choice).
+long coins_for_uniform(std::size_t k);
+
 /// The one-outcome distribution "stay": destination = origin, no coin.
 Distribution stay();
 

@@ -1,5 +1,6 @@
 #include "algorithms/dp09.hpp"
 
+#include "algorithms/voronoi_choices.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/rational_sqrt.hpp"
 
@@ -19,14 +20,7 @@ public:
     return s;
   }
 
-  Requirements requirements() const override {
-    Requirements r;
-    r.dimensions = {1, 2};
-    r.vision = Vision::locations;
-    r.multiplicity = Multiplicity::none;
-    r.defaults = Model{2, Vision::locations, Multiplicity::none, Moves::rigid, Rational(0)};
-    return r;
-  }
+  Requirements requirements() const override { return voronoi_requirements(); }
 
   std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
     // With the bit, a robot that knows it is alone stays (this is what every

@@ -60,9 +60,7 @@ std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec) {
   }
   // A table is drawn with fair coins: ceil(log2 k) of them for k outcomes
   // (informational, as for every algorithm).
-  long coins = 0;
-  while ((std::size_t{1} << coins) < d.outcomes.size()) ++coins;
-  for (Outcome& o : d.outcomes) o.coins = Rational(coins);
+  for (Outcome& o : d.outcomes) o.coins = Rational(coins_for_uniform(d.outcomes.size()));
   if (d.total() != 1) {
     throw InputError("probabilities in --outcomes '" + text + "' sum to " + format_rational(d.total()) +
                      ", not 1");
