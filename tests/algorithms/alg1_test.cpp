@@ -7,16 +7,13 @@
 #include "geometry/errors.hpp"
 
 #include <gtest/gtest.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 Point pq(long a, long b, long c, long d) { return {q(a, b), q(c, d)}; }
 
 std::unique_ptr<Algorithm> alg1(const std::string& u = "", const std::string& weights = "") {

@@ -8,15 +8,12 @@
 
 #include <algorithm>
 #include <set>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
 
 Point x(long n, long d = 1) { return {q(n, d), Rational(0)}; }
 

@@ -8,18 +8,15 @@
 
 #include <algorithm>
 #include <set>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
 
 Point pt(const Rational& x, const Rational& y) { return {x, y}; }
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 // The robot's view of global points `global` (the robot at `p`) in the
 // frame global = p + z local (mirror = false) or p + z conj(local).

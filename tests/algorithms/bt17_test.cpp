@@ -9,18 +9,15 @@
 #include <algorithm>
 #include <optional>
 #include <set>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
 
 Point pt(const Rational& x, const Rational& y) { return {x, y}; }
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 View make_view(std::vector<Point> others, std::optional<bool> bit, int dimension = 2) {
   others.push_back(Point{});

@@ -5,16 +5,13 @@
 #include "geometry/errors.hpp"
 
 #include <gtest/gtest.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 std::unique_ptr<Algorithm> table(const std::string& outcomes) {
   return make_algorithm({"table", {{"outcomes", outcomes}}, 0});

@@ -7,11 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::pt;
 
-Point pt(long x, long y) { return {Rational(x), Rational(y)}; }
 Robot idle(long x, long y) { return {pt(x, y), pt(x, y)}; }
 
 ProposalOptions basic() {

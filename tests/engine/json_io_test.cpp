@@ -8,16 +8,13 @@
 #include <cstdio>
 #include <fstream>
 #include <unistd.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "ascat_json_io_" + std::to_string(::getpid()) + "_" + name;

@@ -9,16 +9,13 @@
 #include <gtest/gtest.h>
 
 #include <vector>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 Robot idle(long x, long y) { return {pt(x, y), pt(x, y)}; }
 
 /// A scheduler that plays a fixed list of steps.

@@ -8,11 +8,12 @@
 #include <cstdio>
 #include <fstream>
 #include <unistd.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::pt;
 
-Point pt(long x, long y) { return {Rational(x), Rational(y)}; }
 Robot idle(long x, long y) { return {pt(x, y), pt(x, y)}; }
 
 Model line() {

@@ -5,16 +5,13 @@
 
 #include <string>
 #include <vector>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 Rational big(const char* num, const char* den = "1") {
   Rational r{mpz_class(num), mpz_class(den)};

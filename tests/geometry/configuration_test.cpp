@@ -2,11 +2,12 @@
 #include "geometry/configuration.hpp"
 
 #include <gtest/gtest.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::pt;
 
-Point pt(long x, long y) { return {Rational(x), Rational(y)}; }
 Robot idle(long x, long y) { return {pt(x, y), pt(x, y)}; }
 
 TEST(Configuration, IdleRobot) {

@@ -4,16 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 // The hull as a cycle starting at its lexicographically smallest vertex.
 std::vector<Point> normalised(std::vector<Point> h) {

@@ -2,15 +2,12 @@
 #include "geometry/rational_sqrt.hpp"
 
 #include <gtest/gtest.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
 
 TEST(SqrtLowerBound, PerfectSquaresAreExact) {
   EXPECT_EQ(sqrt_lower_bound(q(0)), 0);

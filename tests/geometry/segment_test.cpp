@@ -2,16 +2,13 @@
 #include "geometry/segment.hpp"
 
 #include <gtest/gtest.h>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 TEST(OnSegment, ClosedSegment) {
   const Point p = pt(0, 0), s = pt(4, 2);

@@ -5,16 +5,13 @@
 
 #include <random>
 #include <vector>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 
 // S: w -> (1+2i) w + (3-i);  M: w -> i conj(w) + (1+i).
 const Similarity S{pt(1, 2), pt(3, -1), Handedness::direct};

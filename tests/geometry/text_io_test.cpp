@@ -7,15 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
 
 TEST(ParseRational, AcceptsTheGrammar) {
   EXPECT_EQ(parse_rational("0"), q(0));

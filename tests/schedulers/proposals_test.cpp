@@ -8,16 +8,13 @@
 
 #include <algorithm>
 #include <set>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::q;
+using test::pt;
 
-Rational q(long n, long d = 1) {
-  Rational r(n, d);
-  r.canonicalize();
-  return r;
-}
-Point pt(long x, long y) { return {q(x), q(y)}; }
 Robot idle(const Point& p) { return {p, p}; }
 
 ProposalOptions basic() {

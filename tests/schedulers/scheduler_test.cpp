@@ -10,11 +10,12 @@
 #include <gtest/gtest.h>
 
 #include <variant>
+#include "tests/support/exact_values.hpp"
 
 namespace ascat {
 namespace {
+using test::pt;
 
-Point pt(long x, long y) { return {Rational(x), Rational(y)}; }
 
 Model model(int dim, Moves moves, Rational min_move = Rational(0)) {
   Model m;
