@@ -36,6 +36,6 @@ void BM_ExploreAlg1Alternating5(benchmark::State& state) {
   state.counters["bytes/state"] = bytes_per_state;
   state.counters["states"] = states;
 }
-BENCHMARK(BM_ExploreAlg1Alternating5)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ExploreAlg1Alternating5)->Arg(20000)->Arg(200000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -151,6 +151,13 @@ void Explorer::explore(const Configuration& start,
         last_transitions = stats_.transitions;
       }
     }
+    if (store_full) {
+      // The store is full: expanding the frontier would only generate
+      // successors that are dropped, at full cost.  Stop here and leave the
+      // frontier unexplored.
+      stop = StopReason::max_states;
+      break;
+    }
     if (depth[next] >= limits_.max_depth) {
       // Breadth-first: every later state is at least as deep.
       stop = StopReason::max_depth;
