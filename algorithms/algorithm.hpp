@@ -61,6 +61,9 @@ public:
                                                            const std::vector<Point>& points) const {
     return {};
   }
+  /// True when suggested_alternatives() can return anything (so that the
+  /// explorer computes suggestions only for such algorithms).
+  virtual bool takes_suggestions() const { return false; }
 
   /// True when, for this view, the outcome distribution in global
   /// coordinates does not depend on the frame (the algorithm commutes with

@@ -43,6 +43,8 @@ public:
     return view.occupied.value().size() > 1;
   }
 
+  bool takes_suggestions() const override { return true; }
+
   std::vector<Distribution> suggested_alternatives(const View& view,
                                                    const std::vector<Point>& points) const override {
     if (view.others_here.has_value() && !*view.others_here) return {};

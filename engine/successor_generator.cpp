@@ -12,6 +12,8 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
   // Actions hold exact rationals, whose moves are not noexcept: a vector
   // would copy them on every reallocation, so reserve generously.
   out.reserve(64 * c.size());
+  const bool suggest = proposals_.set == ProposalSet::extended && algorithm_.takes_suggestions();
+  const std::vector<Point> poi = suggest ? points_of_interest(c, proposals_.set) : std::vector<Point>{};
   for (std::size_t k = 0; k < c.size(); ++k) {
     const int robot = static_cast<int>(k);
     if (!proposals_.active.empty() &&
@@ -32,11 +34,11 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
         const std::size_t slot = static_cast<std::size_t>(hit - cache.begin());
         if (slot == cache.size()) cache.emplace_back(v, algorithm_.alternatives(v, expansion_));
         std::vector<Distribution> alts = cache[slot].second;
-        if (proposals_.set == ProposalSet::extended) {
+        if (suggest) {
           // The scheduler's own suggestions for algorithms that leave it a
           // choice of point: the points of interest, in the robot's frame.
           std::vector<Point> local;
-          for (const Point& t : points_of_interest(c, proposals_.set)) local.push_back(to_local(f, c[k].l, t));
+          for (const Point& t : poi) local.push_back(to_local(f, c[k].l, t));
           for (Distribution& d : algorithm_.suggested_alternatives(v, local)) alts.push_back(std::move(d));
         }
         for (std::size_t i = 0; i < alts.size(); ++i) {
