@@ -16,7 +16,6 @@ using test::q;
 using test::pt;
 
 
-Point pt(const Rational& x, const Rational& y) { return {x, y}; }
 
 // The robot's view of global points `global` (the robot at `p`) in the
 // frame global = p + z local (mirror = false) or p + z conj(local).

@@ -10,25 +10,16 @@
 #include <optional>
 #include <set>
 #include "tests/support/exact_values.hpp"
+#include "tests/support/views.hpp"
 
 namespace ascat {
 namespace {
 using test::q;
 using test::pt;
+using test::make_view;
 
 
-Point pt(const Rational& x, const Rational& y) { return {x, y}; }
 
-View make_view(std::vector<Point> others, std::optional<bool> bit, int dimension = 2) {
-  others.push_back(Point{});
-  std::sort(others.begin(), others.end());
-  others.erase(std::unique(others.begin(), others.end()), others.end());
-  View v;
-  v.dimension = dimension;
-  v.others_here = bit;
-  v.occupied = others;
-  return v;
-}
 
 TEST(Cdpim10, NeedsN) {
   EXPECT_THROW(make_cdpim10({"cdpim10", {}, 0}), InputError);

@@ -14,4 +14,7 @@ inline Rational q(long n, long d = 1) {
 /// The point (x, y) with integer coordinates.
 inline Point pt(long x, long y) { return {q(x), q(y)}; }
 
+/// The point (x, y) with rational coordinates.
+inline Point pt(const Rational& x, const Rational& y) { return {x, y}; }
+
 }  // namespace ascat::test
