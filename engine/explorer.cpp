@@ -78,6 +78,114 @@ std::vector<ExpandedAction> Explorer::expand(const Configuration& c,
   return out;
 }
 
+void Explorer::record(int robot, bool compute, bool truncated, const std::optional<StateId>* targets,
+                      std::size_t count) {
+  ActionInfo info;
+  info.robot = static_cast<std::uint16_t>(robot);
+  info.compute = compute;
+  info.escape = truncated;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (targets[i]) {
+      graph_.targets.push_back(*targets[i]);
+    } else {
+      info.escape = true;
+      ++stats_.dropped;
+    }
+  }
+  graph_.actions.push_back(info);
+  graph_.target_begin.push_back(graph_.targets.size());
+  stats_.transitions += count;
+  if (truncated) ++stats_.truncated_actions;
+}
+
+std::optional<StateId> Explorer::successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
+                                              const IdOf& id_of) {
+  const std::size_t kk = 2 * static_cast<std::size_t>(k);
+  encoding_.clear();
+  IntegerEncoding r = IntegerEncoding::overflow;
+  try {
+    successor_.points.resize(c.points.size());
+    if (o.mult == 1) {
+      successor_.den = c.den;
+      std::copy(c.points.begin(), c.points.end(), successor_.points.begin());
+    } else {
+      successor_.den = checked::narrow(checked::mul(c.den, o.mult));
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        if (i == kk || i == kk + 1) continue;
+        successor_.points[i] = {checked::narrow(checked::mul(c.points[i].x, o.mult)),
+                                checked::narrow(checked::mul(c.points[i].y, o.mult))};
+      }
+    }
+    successor_.points[kk] = o.l;
+    successor_.points[kk + 1] = o.d;
+    r = encode_canonical(successor_, quotient_, limits_.max_coord_bits, encoding_);
+  } catch (const IntegerOverflow&) {
+  }
+  if (r == IntegerEncoding::within) return id_of(encoding_);
+  if (r == IntegerEncoding::too_large) return std::nullopt;
+  // A value left the integer ranges: the same successor in GMP rationals.
+  ++exact_fallbacks_;
+  Configuration s = to_configuration(c);
+  const mpz_class den = mpz_class(static_cast<long>(c.den)) * static_cast<long>(o.mult);
+  auto value = [&](std::int64_t v) {
+    Rational q(mpz_class(static_cast<long>(v)), den);
+    q.canonicalize();
+    return q;
+  };
+  s[static_cast<std::size_t>(k)].l = Point(value(o.l.x), value(o.l.y));
+  s[static_cast<std::size_t>(k)].d = Point(value(o.d.x), value(o.d.y));
+  encoding_.clear();
+  if (encode_canonical(s, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
+  return std::nullopt;
+}
+
+bool Explorer::expand_integer(const IntegerConfiguration& c, IntegerSuccessors& fast, const IdOf& id_of) {
+  // All proposals are computed before the first successor is looked up, so
+  // giving up here leaves the store and the graph untouched.
+  if (!fast.actions(c, int_actions_)) return false;
+  // Equal actions (same robot and kind, same outcomes onto the same states
+  // with the same probabilities, same residual) are kept once, the first,
+  // exactly as expand() does; probabilities are compared by their ids.
+  // Keys live in one flat pool with an open-addressing table over it.
+  keys_.clear();
+  std::size_t slots = 64;
+  while (slots < 2 * int_actions_.actions.size()) slots *= 2;
+  key_slots_.assign(slots, ~0u);
+  for (const IntegerAction& a : int_actions_.actions) {
+    targets_.clear();
+    const std::size_t at = keys_.size();
+    keys_.push_back(a.end - a.begin);
+    keys_.push_back((static_cast<std::uint64_t>(a.robot) << 33) | (static_cast<std::uint64_t>(a.compute) << 32) | a.residual);
+    for (std::uint32_t i = a.begin; i < a.end; ++i) {
+      const IntegerOutcome& o = int_actions_.outcomes[i];
+      const std::optional<StateId> id = successor_id(c, a.robot, o, id_of);
+      targets_.push_back(id);
+      keys_.push_back((static_cast<std::uint64_t>(id ? *id + 1ULL : 0ULL) << 32) | o.probability);
+    }
+    std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(at) + 2, keys_.end());
+    std::uint64_t h = 1469598103934665603ULL;
+    for (std::size_t i = at; i < keys_.size(); ++i) h = (h ^ keys_[i]) * 1099511628211ULL;
+    bool repeated = false;
+    std::size_t slot = (h ^ (h >> 29)) & (slots - 1);
+    for (;; slot = (slot + 1) & (slots - 1)) {
+      const std::uint32_t other = key_slots_[slot];
+      if (other == ~0u) break;
+      const std::size_t len = keys_[other] + 2;
+      if (keys_[other] == keys_[at] && std::equal(keys_.begin() + other, keys_.begin() + other + len, keys_.begin() + at)) {
+        repeated = true;
+        break;
+      }
+    }
+    if (repeated) {
+      keys_.resize(at);
+      continue;
+    }
+    key_slots_[slot] = static_cast<std::uint32_t>(at);
+    record(a.robot, a.compute, fast.positive(a.residual), targets_.data(), targets_.size());
+  }
+  return true;
+}
+
 std::vector<ExpandedAction> Explorer::expand_stored(StateId id) const {
   return expand(state(id), [this](const std::string& e) { return store_.find(e); }, true);
 }
@@ -111,6 +219,16 @@ void Explorer::explore(const Configuration& start,
     graph_.collision.push_back(has_collision(s0.configuration));
   }
 
+  std::optional<IntegerSuccessors> fast;
+  if (path_ == ArithmeticPath::integer_first && !goal &&
+      IntegerSuccessors::covers(gen_.model(), gen_.algorithm(), gen_.proposals())) {
+    fast.emplace(gen_.model(), gen_.algorithm(), gen_.proposals(), gen_.expansion());
+  }
+  integer_states_ = 0;
+  exact_fallbacks_ = 0;
+  std::string state_bytes;
+  IntegerConfiguration parent, stored;
+
   bool store_full = false;
   std::uint32_t current_depth = 0;
   auto id_of = [&](const std::string& enc) -> std::optional<StateId> {
@@ -121,7 +239,15 @@ void Explorer::explore(const Configuration& start,
     }
     const StateId id = store_.insert(enc).first;
     depth.push_back(current_depth + 1);
-    graph_.collision.push_back(has_collision(decode_configuration(enc, robots_)));
+    if (decode_integer_configuration(enc, robots_, stored)) {
+      bool shared = false;
+      for (std::size_t i = 0; i < robots_ && !shared; ++i) {
+        for (std::size_t j = i + 1; j < robots_ && !shared; ++j) shared = stored.points[2 * i] == stored.points[2 * j];
+      }
+      graph_.collision.push_back(shared);
+    } else {
+      graph_.collision.push_back(has_collision(decode_configuration(enc, robots_)));
+    }
     return id;
   };
 
@@ -165,22 +291,24 @@ void Explorer::explore(const Configuration& start,
     }
     current_depth = depth[next];
     stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, current_depth);
-    const Configuration c = state(next);
-    std::vector<ExpandedAction> acts = expand(c, id_of, false);
     bool reached = false;
-    for (const ExpandedAction& a : acts) {
-      ActionInfo info;
-      info.robot = static_cast<std::uint16_t>(robot_of(a.action.step));
-      info.compute = std::holds_alternative<LookCompute>(a.action.step);
-      info.escape = a.escape();
-      graph_.actions.push_back(info);
-      for (const auto& t : a.targets) {
-        if (t) graph_.targets.push_back(*t); else ++stats_.dropped;
+    bool integer_done = false;
+    if (fast) {
+      // The store may grow while this state is expanded: work on a copy.
+      // expand_integer() gives up, if at all, before it records anything.
+      state_bytes.assign(store_.encoding(next));
+      if (decode_integer_configuration(state_bytes, robots_, parent) && expand_integer(parent, *fast, id_of)) {
+        integer_done = true;
+        ++integer_states_;
       }
-      graph_.target_begin.push_back(graph_.targets.size());
-      stats_.transitions += a.targets.size();
-      if (sgn(a.action.residual) > 0) ++stats_.truncated_actions;
-      if (goal && !reached && goal(c, a)) reached = true;
+    }
+    if (!integer_done) {
+      const Configuration c = state(next);
+      for (const ExpandedAction& a : expand(c, id_of, false)) {
+        record(robot_of(a.action.step), std::holds_alternative<LookCompute>(a.action.step), sgn(a.action.residual) > 0,
+               a.targets.data(), a.targets.size());
+        if (goal && !reached && goal(c, a)) reached = true;
+      }
     }
     graph_.action_begin.push_back(graph_.actions.size());
     graph_.explored.push_back(true);

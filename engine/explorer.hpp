@@ -5,6 +5,7 @@
 /// crash the search but mark what they left unexplored.
 
 #include "engine/game_graph.hpp"
+#include "engine/integer_successors.hpp"
 #include "engine/state_store.hpp"
 #include "engine/successor_generator.hpp"
 #include "geometry/canonical_form.hpp"
@@ -27,6 +28,13 @@ struct ExplorationLimits {
 
 enum class StopReason { complete, max_states, max_depth, time_limit, memory_limit, interrupted, goal };
 std::string to_string(StopReason r);
+
+/// How the search computes successors.  Both give the same graph, store
+/// and statistics (a test compares them); `integer_first` is faster.
+enum class ArithmeticPath {
+  integer_first,  ///< IntegerSuccessors where it covers the setting and values fit; exact otherwise
+  exact_only,     ///< SuccessorGenerator and GMP rationals throughout
+};
 
 struct ProgressOptions {
   bool show = true;                              ///< a line on stderr about once a second
@@ -61,11 +69,13 @@ struct ExpandedAction {
 
 class Explorer {
 public:
-  Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {})
-      : gen_(g), quotient_(q), limits_(l), progress_(p) {}
+  Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {},
+           ArithmeticPath path = ArithmeticPath::integer_first)
+      : gen_(g), quotient_(q), limits_(l), progress_(p), path_(path) {}
 
   /// Explores from `start`.  `goal(state, action)` (optional) stops the
-  /// search as soon as it holds for an expanded action.  The start's
+  /// search as soon as it holds for an expanded action (such a search uses
+  /// the exact path: the goal reads successor configurations).  The start's
   /// canonical state has id 0.
   /// `checkpoint(graph)` (optional) is called after 1024, 2048, 4096, ...
   /// expanded states (a geometric schedule keeps its total cost linear) with
@@ -88,8 +98,23 @@ public:
   /// The map sending the start configuration onto state 0.
   const Similarity& start_map() const { return start_map_; }
 
+  /// States whose successors the integer path computed, and successors
+  /// that needed the exact fallback (for reports and tests).
+  std::size_t integer_states() const { return integer_states_; }
+  std::size_t exact_fallbacks() const { return exact_fallbacks_; }
+
 private:
+  using IdOf = std::function<std::optional<StateId>(const std::string&)>;
   void pad_graph();
+  /// Appends one action with its targets to the graph and the statistics.
+  void record(int robot, bool compute, bool truncated, const std::optional<StateId>* targets, std::size_t count);
+  /// The search step of the integer path for the state `c`: false when a
+  /// value does not fit (nothing recorded; use the exact path).
+  bool expand_integer(const IntegerConfiguration& c, IntegerSuccessors& fast, const IdOf& id_of);
+  /// The id of the successor `o` of `c` (robot `k` acting), nothing when a
+  /// limit drops it.
+  std::optional<StateId> successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
+                                      const IdOf& id_of);
   /// `with_maps`: also compute the canonical maps (the search itself only
   /// needs the target ids; certificates and paths need the maps).
   std::vector<ExpandedAction> expand(const Configuration& c,
@@ -100,7 +125,17 @@ private:
   Quotient quotient_;
   ExplorationLimits limits_;
   ProgressOptions progress_;
+  ArithmeticPath path_;
   std::size_t robots_ = 0;
+  std::size_t integer_states_ = 0;
+  std::size_t exact_fallbacks_ = 0;
+  // Buffers of the integer path, reused from state to state.
+  IntegerActions int_actions_;
+  IntegerConfiguration successor_;
+  std::string encoding_;
+  std::vector<std::optional<StateId>> targets_;
+  std::vector<std::uint64_t> keys_;        ///< per action: length, header, sorted (target, probability)
+  std::vector<std::uint32_t> key_slots_;   ///< open addressing over keys_ offsets; ~0u is empty
   StateStore store_;
   GameGraph graph_;
   ExplorationStats stats_;

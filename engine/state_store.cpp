@@ -1,5 +1,6 @@
 #include "engine/state_store.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cstring>
 
@@ -128,70 +129,47 @@ std::size_t coordinate_bits(const Configuration& c) {
 
 namespace {
 
-using i128 = __int128;
-using u128 = unsigned __int128;
+constexpr i128 kSmall = static_cast<i128>(1) << 61;
 
-u128 abs128(i128 v) { return v < 0 ? static_cast<u128>(-v) : static_cast<u128>(v); }
-
-u128 gcd128(u128 a, u128 b) {
-  while (b != 0) {
-    const u128 t = a % b;
-    a = b;
-    b = t;
-  }
-  return a;
+std::size_t bit_length(u128 v) {
+  std::size_t b = 0;
+  while (v != 0) { ++b; v >>= 1; }
+  return b;
 }
 
-constexpr i128 kInputLimit = static_cast<i128>(1) << 61;
-
-/// The integer fast path of encode_canonical: false when a value leaves the
-/// ranges below, in which case nothing has been appended.  Points are taken
-/// over a common denominator D as Gaussian integers X (|parts| < 2^61).  The
-/// canonical map w -> (w - x0)/(x1 - x0) sends X to (X - X0) conj(Delta) / N
+/// The integer path of encode_canonical: false when a value leaves the
+/// ranges below, in which case nothing has been appended.  The canonical
+/// map w -> (w - x0)/(x1 - x0) sends a point X/D to (X - X0) conj(Delta) / N
 /// with Delta = X1 - X0 and N = |Delta|^2 (D cancels), and the mirrored map
 /// to the conjugate; the translation sends X to (X - X0) / D.  All of that is
-/// exact in 128 bits (|products| < 2^125).  Dividing numerators and N by
-/// their gcd gives exactly the common denominator and numerators that
-/// encode_configuration writes for the reduced rationals.
-bool encode_canonical_fast(const Configuration& c, Quotient q, std::string& out, std::size_t& bits) {
-  const std::size_t m = 2 * c.size();
-  // Common denominator.
-  i128 den = 1;
-  auto fits = [](const mpz_class& z) { return mpz_fits_slong_p(z.get_mpz_t()) != 0; };
-  for (const Robot& r : c) {
-    for (const Point* p : {&r.l, &r.d}) {
-      for (const Rational* v : {&p->x, &p->y}) {
-        if (!fits(v->get_den())) return false;
-        const i128 d = v->get_den().get_si();
-        den = den / static_cast<i128>(gcd128(static_cast<u128>(den), static_cast<u128>(d))) * d;
-        if (den >= kInputLimit) return false;
-      }
-    }
-  }
-  i128 xs[64], ys[64];
-  if (m > 32) return false;
-  for (std::size_t i = 0; i < m; ++i) {
-    const Point& p = (i % 2 == 0) ? c[i / 2].l : c[i / 2].d;
-    if (!fits(p.x.get_num()) || !fits(p.y.get_num())) return false;
-    xs[i] = static_cast<i128>(p.x.get_num().get_si()) * (den / p.x.get_den().get_si());
-    ys[i] = static_cast<i128>(p.y.get_num().get_si()) * (den / p.y.get_den().get_si());
-    if (abs128(xs[i]) >= static_cast<u128>(kInputLimit) || abs128(ys[i]) >= static_cast<u128>(kInputLimit)) return false;
-  }
+/// exact in 128 bits (inputs below 2^61, so |products| < 2^125).  Dividing
+/// numerators and N by their gcd gives exactly the common denominator and
+/// numerators that encode_configuration writes for the reduced rationals.
+/// `within` says whether coordinate_bits() <= max_bits; `exact_bits`, when
+/// given, receives coordinate_bits() itself (which costs a gcd per value, so
+/// the search asks only for the comparison, decided from an upper bound
+/// whenever it can).
+bool encode_integers(const GaussianInteger* pts, std::size_t m, std::int64_t den, Quotient q, std::string& out,
+                     std::size_t max_bits, bool& within, std::size_t* exact_bits) {
+  if (m > 64) return false;
   std::size_t first = m;
   for (std::size_t i = 1; i < m; ++i) {
-    if (xs[i] != xs[0] || ys[i] != ys[0]) { first = i; break; }
+    if (pts[i] != pts[0]) { first = i; break; }
   }
   i128 vx[64], vy[64];
   i128 n;
   if (first == m || q == Quotient::translation) {
-    for (std::size_t i = 0; i < m; ++i) { vx[i] = xs[i] - xs[0]; vy[i] = ys[i] - ys[0]; }
+    for (std::size_t i = 0; i < m; ++i) {
+      vx[i] = static_cast<i128>(pts[i].x) - pts[0].x;
+      vy[i] = static_cast<i128>(pts[i].y) - pts[0].y;
+    }
     n = den;
   } else {
-    const i128 dx = xs[first] - xs[0], dy = ys[first] - ys[0];
+    const i128 dx = static_cast<i128>(pts[first].x) - pts[0].x, dy = static_cast<i128>(pts[first].y) - pts[0].y;
     n = dx * dx + dy * dy;
     bool seen_im = false, mirror = false;
     for (std::size_t i = 0; i < m; ++i) {
-      const i128 wx = xs[i] - xs[0], wy = ys[i] - ys[0];
+      const i128 wx = static_cast<i128>(pts[i].x) - pts[0].x, wy = static_cast<i128>(pts[i].y) - pts[0].y;
       // (wx + i wy)(dx - i dy)
       vx[i] = wx * dx + wy * dy;
       vy[i] = wy * dx - wx * dy;
@@ -208,25 +186,29 @@ bool encode_canonical_fast(const Configuration& c, Quotient q, std::string& out,
   for (std::size_t i = 0; i < m && g != 1; ++i) g = gcd128(gcd128(g, abs128(vx[i])), abs128(vy[i]));
   const i128 gi = static_cast<i128>(g);
   const i128 nd = n / gi;
-  constexpr i128 kSmall = static_cast<i128>(1) << 61;
   if (nd >= kSmall) return false;
+  u128 largest = static_cast<u128>(nd);
   for (std::size_t i = 0; i < m; ++i) {
     vx[i] /= gi;
     vy[i] /= gi;
     if (abs128(vx[i]) >= static_cast<u128>(kSmall) || abs128(vy[i]) >= static_cast<u128>(kSmall)) return false;
+    largest = std::max({largest, abs128(vx[i]), abs128(vy[i])});
   }
-  // Bits as coordinate_bits() counts them: each coordinate reduced alone.
-  auto bitlen = [](u128 v) {
-    std::size_t b = 0;
-    while (v != 0) { ++b; v >>= 1; }
-    return b;
-  };
-  bits = 1;
-  for (std::size_t i = 0; i < m; ++i) {
-    for (const i128 v : {vx[i], vy[i]}) {
-      const u128 gv = gcd128(abs128(v), static_cast<u128>(nd));
-      bits = std::max({bits, bitlen(abs128(v) / gv), bitlen(static_cast<u128>(nd) / gv)});
+  // coordinate_bits() reduces each coordinate alone, so the common-
+  // denominator values bound it from above.
+  const std::size_t bound = std::max<std::size_t>(1, bit_length(largest));
+  if (exact_bits != nullptr || bound > max_bits) {
+    std::size_t bits = 1;
+    for (std::size_t i = 0; i < m; ++i) {
+      for (const i128 v : {vx[i], vy[i]}) {
+        const u128 gv = gcd128(abs128(v), static_cast<u128>(nd));
+        bits = std::max({bits, bit_length(abs128(v) / gv), bit_length(static_cast<u128>(nd) / gv)});
+      }
     }
+    if (exact_bits != nullptr) *exact_bits = bits;
+    within = bits <= max_bits;
+  } else {
+    within = true;
   }
   put_small(out, static_cast<long>(nd));
   for (std::size_t i = 1; i < m; ++i) {
@@ -240,11 +222,42 @@ bool encode_canonical_fast(const Configuration& c, Quotient q, std::string& out,
 }  // namespace
 
 std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out) {
-  std::size_t bits = 0;
-  if (encode_canonical_fast(c, q, out, bits)) return bits;
+  if (const auto ic = to_integer_configuration(c)) {
+    std::size_t bits = 0;
+    bool within = false;
+    if (encode_integers(ic->points.data(), ic->points.size(), ic->den, q, out, 0, within, &bits)) return bits;
+  }
   const Canonical can = canonical_form(c, q);
   encode_configuration(can.configuration, out);
   return coordinate_bits(can.configuration);
+}
+
+IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, std::size_t max_bits, std::string& out) {
+  bool within = false;
+  const std::size_t size = out.size();
+  if (!encode_integers(c.points.data(), c.points.size(), c.den, q, out, max_bits, within, nullptr)) {
+    return IntegerEncoding::overflow;
+  }
+  if (within) return IntegerEncoding::within;
+  out.resize(size);
+  return IntegerEncoding::too_large;
+}
+
+bool decode_integer_configuration(std::string_view b, std::size_t n, IntegerConfiguration& c) {
+  std::size_t pos = 0;
+  auto get = [&](std::int64_t& v) {
+    const std::uint64_t h = get_varint(b, pos);
+    if (h & 1) return false;  // a large magnitude
+    const std::uint64_t zig = h >> 1;
+    v = (zig & 1) ? -static_cast<std::int64_t>(zig >> 1) - 1 : static_cast<std::int64_t>(zig >> 1);
+    return true;
+  };
+  if (!get(c.den)) return false;
+  c.points.assign(2 * n, GaussianInteger{});
+  for (std::size_t i = 1; i < 2 * n; ++i) {
+    if (!get(c.points[i].x) || !get(c.points[i].y)) return false;
+  }
+  return true;
 }
 
 StateStore::StateStore() : offsets_{0}, slots_(1024, 0) {}

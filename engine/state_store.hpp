@@ -6,6 +6,7 @@
 
 #include "geometry/canonical_form.hpp"
 #include "geometry/configuration.hpp"
+#include "geometry/integer_configuration.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -28,6 +29,22 @@ void encode_configuration(const Configuration& c, std::string& out);
 /// fits (the common case: no allocation), by the exact rational path
 /// otherwise.  Appends to `out`.  Cost: O(n).
 std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out);
+
+enum class IntegerEncoding {
+  within,     ///< appended; coordinate_bits() <= max_bits
+  too_large,  ///< coordinate_bits() > max_bits; nothing appended
+  overflow,   ///< a value left the 64/128-bit ranges; nothing appended (use the exact path)
+};
+
+/// The same encoding as encode_canonical(to_configuration(c), q, out), when
+/// it can be computed in 64/128-bit integers and its coordinate bits are at
+/// most `max_bits`.  No allocation beyond `out`'s growth.  Cost: O(n).
+IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, std::size_t max_bits, std::string& out);
+
+/// Inverse of encode_configuration for `n` robots as integers over the
+/// stored denominator, into `out` (whose buffer is reused); false when a
+/// value is stored in the large form.
+bool decode_integer_configuration(std::string_view bytes, std::size_t n, IntegerConfiguration& out);
 
 /// Inverse of encode_configuration for `n` robots.
 Configuration decode_configuration(std::string_view bytes, std::size_t n);

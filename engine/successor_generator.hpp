@@ -42,6 +42,8 @@ public:
 
   const Model& model() const { return model_; }
   const Algorithm& algorithm() const { return algorithm_; }
+  const ProposalOptions& proposals() const { return proposals_; }
+  const Expansion& expansion() const { return expansion_; }
 
 private:
   Model model_;

@@ -1,0 +1,114 @@
+#pragma once
+/// \file integer_successors.hpp
+/// The integer fast path of the successor generator: the same proposals and
+/// outcomes as SuccessorGenerator::actions(), computed on a configuration of
+/// Gaussian integers, each successor given as a patch of its parent (one
+/// robot's new l and d) instead of a configuration of GMP rationals.  It
+/// allocates nothing per successor once its buffers have grown.
+
+#include "algorithms/algorithm.hpp"
+#include "geometry/integer_configuration.hpp"
+#include "schedulers/proposals.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ascat {
+
+/// A successor: the parent with every point scaled by `mult` over the
+/// denominator den * mult, except the acting robot, whose l and d are these.
+struct IntegerOutcome {
+  std::uint32_t probability = 0;  ///< id: IntegerSuccessors::probability(id)
+  std::int64_t mult = 1;
+  GaussianInteger l, d;
+};
+
+struct IntegerAction {
+  int robot = 0;
+  bool compute = false;
+  std::uint32_t residual = 0;  ///< probability id of the mass cut off by Expansion::max_outcomes
+  std::uint32_t begin = 0, end = 0;  ///< outcomes [begin, end) of IntegerActions::outcomes
+};
+
+struct IntegerActions {
+  std::vector<IntegerAction> actions;
+  std::vector<IntegerOutcome> outcomes;
+  void clear() {
+    actions.clear();
+    outcomes.clear();
+  }
+};
+
+class IntegerSuccessors {
+public:
+  /// Whether the integer path covers this setting: models without vision
+  /// (a robot's view, hence its distribution, does not depend on its frame)
+  /// and algorithms without scheduler suggestions, with min-move, scales
+  /// and fractions that fit in 61 bits.
+  static bool covers(const Model& m, const Algorithm& a, const ProposalOptions& o);
+
+  /// Precondition: covers(m, a, o).  `a` must outlive this object.
+  IntegerSuccessors(const Model& m, const Algorithm& a, ProposalOptions o, Expansion e);
+
+  /// The actions of SuccessorGenerator::actions(to_configuration(c)), in the
+  /// same order, with the same outcomes in the same order.  One difference:
+  /// SuccessorGenerator removes frames proposed twice, this does not, so an
+  /// action may be followed later by a copy of itself (same robot, same
+  /// outcomes); a search that keeps the first of equal actions lists the
+  /// same actions either way.  Returns false, with `out` unspecified, when
+  /// an exact value does not fit in 64/128 bits: use the exact path then.
+  /// Cost: O(robots x frames x outcomes) integer operations; the algorithm
+  /// is asked once per distinct view over the object's lifetime.
+  bool actions(const IntegerConfiguration& c, IntegerActions& out);
+
+  /// The probability with id `id`; equal ids <=> equal probabilities.
+  const Rational& probability(std::uint32_t id) const { return probabilities_[id]; }
+  bool positive(std::uint32_t id) const { return sgn(probabilities_[id]) > 0; }
+
+private:
+  /// (a + b i) / c with c > 0, every part below kIntegerLimit.
+  struct GaussianRational {
+    std::int64_t a = 0, b = 0, c = 1;
+  };
+  /// A point of interest or a stop: n / (den * e), e > 0.
+  struct ScaledPoint {
+    GaussianInteger n;
+    std::int64_t e = 1;
+  };
+  /// What depends on a robot's view only (cached: algorithms are oblivious).
+  struct ViewData {
+    bool ready = false;
+    bool fits = true;         ///< every rho below fits; otherwise the exact path
+    bool invariant = false;   ///< Algorithm::frame_invariant()
+    std::size_t base_kinds = 1;  ///< identity, then (u, handedness) pairs
+    std::vector<std::uint32_t> alt_begin;  ///< outcome offsets of each alternative, and the total
+    std::vector<std::uint32_t> outcome_probability;
+    std::vector<std::uint32_t> residual;
+    /// rho[kind * total + offset]: the global displacement factor of an
+    /// outcome under a frame of that kind (see the .cpp).
+    std::vector<GaussianRational> rho;
+  };
+
+  std::uint32_t intern(const Rational& p);
+  ViewData& view_data(int key);
+  void compute_actions(const IntegerConfiguration& c, int k, IntegerActions& out);
+  void move_actions(const IntegerConfiguration& c, int k, IntegerActions& out);
+  void emit_compute(const IntegerConfiguration& c, int k, const ViewData& v, std::size_t kind,
+                    const ScaledPoint* target, IntegerActions& out);
+  void points_of_interest(const IntegerConfiguration& c);
+
+  Model model_;
+  const Algorithm& algorithm_;
+  ProposalOptions proposals_;
+  Expansion expansion_;
+  std::vector<Rational> probabilities_;
+  std::uint32_t one_ = 0, zero_ = 0;
+  std::array<ViewData, 3> views_;  ///< keyed by the weak local bit: absent, false, true
+  std::vector<std::pair<std::int64_t, std::int64_t>> fractions_;  ///< extended: 0 < num/den < 1
+  std::int64_t min_num_ = 0, min_den_ = 1;
+  std::vector<ScaledPoint> poi_;     ///< of the current configuration
+  std::vector<ScaledPoint> stops_;   ///< of the current moving robot
+};
+
+}  // namespace ascat
