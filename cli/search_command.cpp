@@ -83,6 +83,8 @@ int run_search(const std::vector<std::string>& args) {
       ("fractions", po::value<std::string>()->default_value("none"), "extended: extra stops at these fractions of the way, e.g. 1/2,1/3")
       ("active", po::value<std::string>(), "safe-zone/new-multiplicity: only these robots act, e.g. 0,2 (a path needs no fairness)")
       ("quotient", po::value<std::string>(), "similarity|direct-similarity|translation (default: similarity; translation when --min-move > 0)")
+      ("arithmetic", po::value<std::string>()->default_value("integer-first"),
+       "integer-first (64/128-bit integers where they suffice, exact rationals otherwise) | exact (GMP rationals only; same results, slower: for cross-checks)")
       ("max-states", po::value<std::size_t>()->default_value(2000000), "states stored at most")
       ("max-depth", po::value<std::size_t>(), "breadth-first depth explored at most")
       ("max-coord-bits", po::value<std::size_t>()->default_value(128), "drop successors with larger canonical coordinates")
@@ -96,6 +98,7 @@ int run_search(const std::vector<std::string>& args) {
 
   Setup s = resolve_setup(vm);
   const Question question = parse_question(vm["question"].as<std::string>());
+  const ArithmeticPath arithmetic = parse_arithmetic_path(vm["arithmetic"].as<std::string>());
   ProposalOptions po;
   po.set = parse_proposal_set(vm["proposals"].as<std::string>());
   po.scales = parse_rational_list("scales", vm["scales"].as<std::string>());
@@ -151,7 +154,7 @@ int run_search(const std::vector<std::string>& args) {
   prog.interrupt = &g_interrupted;
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, on_sigint);
-  Explorer ex(gen, quotient, lim, prog);
+  Explorer ex(gen, quotient, lim, prog, arithmetic);
   std::optional<std::pair<StateId, std::size_t>> goal_hit;
   std::function<bool(const Configuration&, const ExpandedAction&)> goal;
   if (question == Question::safe_zone) {
@@ -251,6 +254,8 @@ int run_search(const std::vector<std::string>& args) {
     j["start"] = start_spec;
     j["proposals"] = to_string(po.set);
     j["quotient"] = to_string(quotient);
+    j["arithmetic"] = Json{{"path", to_string(arithmetic)}, {"integer_states", ex.integer_states()},
+                           {"exact_fallbacks", ex.exact_fallbacks()}};
     if (witness) {
       j["witness"] = Json{{"states", witness->states}, {"actions", witness->actions},
                           {"prefix_steps", witness->prefix_steps}, {"minimised", witness->minimised},
@@ -289,7 +294,9 @@ int run_search(const std::vector<std::string>& args) {
             << st.states - st.expanded << " states not expanded, " << st.dropped << " successors dropped, "
             << st.truncated_actions << " truncated computes)\n"
             << std::fixed << std::setprecision(2) << "seconds: " << st.seconds << ", peak memory: "
-            << (st.peak_rss_bytes >> 20) << " MiB, store: " << std::setprecision(1) << per_state << " bytes/state\n";
+            << (st.peak_rss_bytes >> 20) << " MiB, store: " << std::setprecision(1) << per_state << " bytes/state\n"
+            << "arithmetic: " << to_string(arithmetic) << " (" << ex.integer_states() << " of " << st.expanded
+            << " expanded states on the integer path, " << ex.exact_fallbacks() << " successors computed exactly)\n";
   if (witness) {
     std::cout << "witness: " << (vm.count("witness") ? vm["witness"].as<std::string>() : std::string("(not written)"))
               << ": " << witness->states << " states, " << witness->actions << " actions, prefix "

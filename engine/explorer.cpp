@@ -1,5 +1,7 @@
 #include "engine/explorer.hpp"
 
+#include "geometry/errors.hpp"
+
 #include <sys/resource.h>
 
 #include <chrono>
@@ -24,6 +26,14 @@ std::string to_string(StopReason r) {
   }
   return "?";
 }
+
+ArithmeticPath parse_arithmetic_path(const std::string& s) {
+  if (s == "integer-first") return ArithmeticPath::integer_first;
+  if (s == "exact") return ArithmeticPath::exact_only;
+  throw InputError("unknown --arithmetic '" + s + "' (expected integer-first or exact)");
+}
+
+std::string to_string(ArithmeticPath p) { return p == ArithmeticPath::integer_first ? "integer-first" : "exact"; }
 
 std::size_t resident_bytes() {
   std::ifstream in("/proc/self/statm");

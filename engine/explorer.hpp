@@ -35,6 +35,8 @@ enum class ArithmeticPath {
   integer_first,  ///< IntegerSuccessors where it covers the setting and values fit; exact otherwise
   exact_only,     ///< SuccessorGenerator and GMP rationals throughout
 };
+ArithmeticPath parse_arithmetic_path(const std::string& s);  ///< "integer-first" | "exact"; throws InputError
+std::string to_string(ArithmeticPath p);
 
 struct ProgressOptions {
   bool show = true;                              ///< a line on stderr about once a second

@@ -189,8 +189,10 @@ bool encode_integers(const GaussianInteger* pts, std::size_t m, std::int64_t den
   if (nd >= kSmall) return false;
   u128 largest = static_cast<u128>(nd);
   for (std::size_t i = 0; i < m; ++i) {
-    vx[i] /= gi;
-    vy[i] /= gi;
+    if (gi != 1) {  // 128-bit divisions are dear; the gcd is often 1
+      vx[i] /= gi;
+      vy[i] /= gi;
+    }
     if (abs128(vx[i]) >= static_cast<u128>(kSmall) || abs128(vy[i]) >= static_cast<u128>(kSmall)) return false;
     largest = std::max({largest, abs128(vx[i]), abs128(vy[i])});
   }

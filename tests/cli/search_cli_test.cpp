@@ -433,6 +433,31 @@ TEST(SearchCli, DeterministicWitnessAndReport) {
   EXPECT_NE(a.out.find("\nseconds: "), std::string::npos);
 }
 
+TEST(SearchCli, IntegerAndExactArithmeticGiveTheSameCertificate) {
+  // The integer path is an optimisation: the certificate and every count
+  // in the report must be the exact path's, byte for byte.
+  for (const std::string& base : {kCase1, kTable}) {
+    const std::string wi = tmp("arith_int.json"), we = tmp("arith_exact.json");
+    const Result a = run(base + " --quiet --arithmetic integer-first --witness " + wi);
+    const Result b = run(base + " --quiet --arithmetic exact --witness " + we);
+    ASSERT_EQ(a.status, 0) << show(base, a);
+    ASSERT_EQ(b.status, 0) << show(base, b);
+    EXPECT_EQ(slurp(wi), slurp(we)) << base;
+    auto counts = [](const std::string& report) {
+      std::string kept;
+      for (const std::string& l : {std::string("states: "), std::string("end components: "), std::string("stopped: ")}) {
+        const auto at = report.find("\n" + l);
+        if (at != std::string::npos) kept += report.substr(at, report.find('\n', at + 1) - at);
+      }
+      return kept;
+    };
+    EXPECT_FALSE(counts(a.out).empty());
+    EXPECT_EQ(counts(a.out), counts(b.out)) << base;
+    EXPECT_NE(a.out.find("arithmetic: integer-first ("), std::string::npos) << a.out;
+    EXPECT_EQ(a.out.find("(0 of"), std::string::npos) << "the integer path did not run:\n" << a.out;
+  }
+}
+
 // ---------------------------------------------------------------------------
 // 11: bad input exits 2 with one line on stderr and writes no file.
 
@@ -454,6 +479,7 @@ TEST(SearchCli, BadInputExitsTwoWithOneLineAndNoWitness) {
       {"--fractions 1/x", true},
       {"--algorithm alg1 --weights inverse-square", true},
       {"--max-states 0", true},
+      {"--arithmetic fast", true},
   };
   for (const Case& c : cases) {
     std::remove(w.c_str());
