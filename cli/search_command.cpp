@@ -158,20 +158,22 @@ int run_search(const std::vector<std::string>& args) {
   std::optional<std::pair<StateId, std::size_t>> goal_hit;
   std::function<bool(const Configuration&, const ExpandedAction&)> goal;
   if (question == Question::safe_zone) {
-    goal = [&](const Configuration&, const ExpandedAction& a) {
-      for (const GeneratedOutcome& o : a.action.outcomes) if (has_collision(o.successor)) return true;
+    goal = [&](const Configuration& c, const ExpandedAction& a) {
+      for (const GeneratedOutcome& o : a.action.outcomes) if (has_collision(successor(c, a.action, o))) return true;
       return false;
     };
   } else if (question == Question::new_multiplicity) {
     // Robots are labelled, so "started apart" is a property of the labels:
     // the question needs no history in the state.
-    goal = [&](const Configuration&, const ExpandedAction& a) {
+    goal = [&](const Configuration& c, const ExpandedAction& a) {
+      // Only the acting robot changes, so a meeting new in the successor
+      // involves it (an older one would have stopped the search when it
+      // was made: every stored state but the start is made by an expanded
+      // action, and the start has none, its robots being grouped by it).
+      const std::size_t k = static_cast<std::size_t>(robot_of(a.action.step));
       for (const GeneratedOutcome& o : a.action.outcomes) {
-        const Configuration& c = o.successor;
         for (std::size_t i = 0; i < c.size(); ++i) {
-          for (std::size_t j = i + 1; j < c.size(); ++j) {
-            if (start[i].l != start[j].l && c[i].l == c[j].l) return true;
-          }
+          if (i != k && start[i].l != start[k].l && c[i].l == o.robot.l) return true;
         }
       }
       return false;

@@ -63,20 +63,20 @@ std::vector<ExpandedAction> Explorer::expand(const Configuration& c,
   // no parallel copies and the order stays deterministic.
   using Key = std::tuple<int, bool, std::vector<std::pair<long long, Rational>>, Rational>;
   std::set<Key> seen;
-  std::string enc;
   std::vector<GeneratedAction> generated = gen_.actions(c);
   out.reserve(generated.size());
+  // Successors are encoded as patches of the parent's integers when they fit.
+  const std::optional<IntegerConfiguration> ic = to_integer_configuration(c);
   for (GeneratedAction& a : generated) {
     ExpandedAction e;
     std::vector<std::pair<long long, Rational>> key;
     e.targets.reserve(a.outcomes.size());
     key.reserve(a.outcomes.size());
+    const int k = robot_of(a.step);
     for (const GeneratedOutcome& o : a.outcomes) {
-      std::optional<StateId> id;
-      enc.clear();
-      if (encode_canonical(o.successor, quotient_, enc) <= limits_.max_coord_bits) id = id_of(enc);
+      const std::optional<StateId> id = successor_id(c, ic, k, o.robot, id_of);
       e.targets.push_back(id);
-      if (with_maps) e.maps.push_back(canonical_form(o.successor, quotient_).map);
+      if (with_maps) e.maps.push_back(canonical_form(successor(c, a, o), quotient_).map);
       key.emplace_back(id ? static_cast<long long>(*id) : -1LL, o.probability);
     }
     std::sort(key.begin(), key.end());
@@ -109,7 +109,7 @@ void Explorer::record(int robot, bool compute, bool truncated, const std::option
 }
 
 std::optional<StateId> Explorer::successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
-                                              const IdOf& id_of) {
+                                              const IdOf& id_of, bool* exact) const {
   const std::size_t kk = 2 * static_cast<std::size_t>(k);
   encoding_.clear();
   IntegerEncoding r = IntegerEncoding::overflow;
@@ -134,7 +134,7 @@ std::optional<StateId> Explorer::successor_id(const IntegerConfiguration& c, int
   if (r == IntegerEncoding::within) return id_of(encoding_);
   if (r == IntegerEncoding::too_large) return std::nullopt;
   // A value left the integer ranges: the same successor in GMP rationals.
-  ++exact_fallbacks_;
+  if (exact) *exact = true;
   Configuration s = to_configuration(c);
   const mpz_class den = mpz_class(static_cast<long>(c.den)) * static_cast<long>(o.mult);
   auto value = [&](std::int64_t v) {
@@ -144,6 +144,41 @@ std::optional<StateId> Explorer::successor_id(const IntegerConfiguration& c, int
   };
   s[static_cast<std::size_t>(k)].l = Point(value(o.l.x), value(o.l.y));
   s[static_cast<std::size_t>(k)].d = Point(value(o.d.x), value(o.d.y));
+  encoding_.clear();
+  if (encode_canonical(s, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
+  return std::nullopt;
+}
+
+std::optional<StateId> Explorer::successor_id(const Configuration& c, const std::optional<IntegerConfiguration>& ic,
+                                              int k, const Robot& r, const IdOf& id_of) const {
+  if (ic) {
+    // The robot's new l and d over a multiple of the parent's denominator.
+    auto fits = [](const mpz_class& z) { return mpz_sizeinbase(z.get_mpz_t(), 2) < 61; };
+    bool ok = true;
+    mpz_class den(static_cast<long>(ic->den));
+    for (const Rational* v : {&r.l.x, &r.l.y, &r.d.x, &r.d.y}) {
+      if (!fits(v->get_den())) { ok = false; break; }
+      mpz_lcm(den.get_mpz_t(), den.get_mpz_t(), v->get_den_mpz_t());
+    }
+    if (ok && fits(den)) {
+      IntegerOutcome o;
+      o.mult = mpz_class(den / static_cast<long>(ic->den)).get_si();
+      std::int64_t parts[4];
+      const Rational* vs[4] = {&r.l.x, &r.l.y, &r.d.x, &r.d.y};
+      for (int i = 0; i < 4 && ok; ++i) {
+        const mpz_class v = vs[i]->get_num() * (den / vs[i]->get_den());
+        ok = fits(v);
+        if (ok) parts[i] = v.get_si();
+      }
+      if (ok) {
+        o.l = {parts[0], parts[1]};
+        o.d = {parts[2], parts[3]};
+        return successor_id(*ic, k, o, id_of, nullptr);
+      }
+    }
+  }
+  Configuration s = c;
+  s[static_cast<std::size_t>(k)] = r;
   encoding_.clear();
   if (encode_canonical(s, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
   return std::nullopt;
@@ -168,7 +203,9 @@ bool Explorer::expand_integer(const IntegerConfiguration& c, IntegerSuccessors& 
     keys_.push_back((static_cast<std::uint64_t>(a.robot) << 33) | (static_cast<std::uint64_t>(a.compute) << 32) | a.residual);
     for (std::uint32_t i = a.begin; i < a.end; ++i) {
       const IntegerOutcome& o = int_actions_.outcomes[i];
-      const std::optional<StateId> id = successor_id(c, a.robot, o, id_of);
+      bool exact = false;
+      const std::optional<StateId> id = successor_id(c, a.robot, o, id_of, &exact);
+      exact_fallbacks_ += exact;
       targets_.push_back(id);
       keys_.push_back((static_cast<std::uint64_t>(id ? *id + 1ULL : 0ULL) << 32) | o.probability);
     }

@@ -114,9 +114,13 @@ private:
   /// value does not fit (nothing recorded; use the exact path).
   bool expand_integer(const IntegerConfiguration& c, IntegerSuccessors& fast, const IdOf& id_of);
   /// The id of the successor `o` of `c` (robot `k` acting), nothing when a
-  /// limit drops it.
+  /// limit drops it.  `*exact` is set when a value did not fit and the
+  /// successor was encoded from GMP rationals.
   std::optional<StateId> successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
-                                      const IdOf& id_of);
+                                      const IdOf& id_of, bool* exact) const;
+  /// The same for a successor given by its acting robot's new state.
+  std::optional<StateId> successor_id(const Configuration& c, const std::optional<IntegerConfiguration>& ic, int k,
+                                      const Robot& r, const IdOf& id_of) const;
   /// `with_maps`: also compute the canonical maps (the search itself only
   /// needs the target ids; certificates and paths need the maps).
   std::vector<ExpandedAction> expand(const Configuration& c,
@@ -133,8 +137,8 @@ private:
   std::size_t exact_fallbacks_ = 0;
   // Buffers of the integer path, reused from state to state.
   IntegerActions int_actions_;
-  IntegerConfiguration successor_;
-  std::string encoding_;
+  mutable IntegerConfiguration successor_;  // scratch of successor_id(), also used by expand_stored()
+  mutable std::string encoding_;
   std::vector<std::optional<StateId>> targets_;
   std::vector<std::uint64_t> keys_;        ///< per action: length, header, sorted (target, probability)
   std::vector<std::uint32_t> key_slots_;   ///< open addressing over keys_ offsets; ~0u is empty

@@ -53,15 +53,22 @@ Illegal check_move(const Configuration& c, const Model& m, const MoveStep& s) {
   return std::nullopt;
 }
 
+Robot after_look_compute(const Robot& r, const LookCompute& s, const Point& local_destination) {
+  return {r.l, to_global(s.frame, r.l, local_destination)};
+}
+
+Robot after_move(const Robot& r, const MoveStep& s) {
+  return {s.to, s.interrupt == Interrupt::yes ? s.to : r.d};
+}
+
 void apply_look_compute(Configuration& c, const LookCompute& s, const Point& local_destination) {
   Robot& r = c[static_cast<std::size_t>(s.robot)];
-  r.d = to_global(s.frame, r.l, local_destination);
+  r = after_look_compute(r, s, local_destination);
 }
 
 void apply_move(Configuration& c, const MoveStep& s) {
   Robot& r = c[static_cast<std::size_t>(s.robot)];
-  r.l = s.to;
-  if (s.interrupt == Interrupt::yes) r.d = s.to;
+  r = after_move(r, s);
 }
 
 Illegal check_configuration(const Configuration& c, const Model& m) {

@@ -35,6 +35,11 @@ void apply_look_compute(Configuration& c, const LookCompute& s, const Point& loc
 /// Effect of Move.  Precondition: check_move() passed.
 void apply_move(Configuration& c, const MoveStep& s);
 
+/// The acting robot `r` after the step (nothing else changes), for callers
+/// that keep successors as their parent plus one robot.
+Robot after_look_compute(const Robot& r, const LookCompute& s, const Point& local_destination);
+Robot after_move(const Robot& r, const MoveStep& s);
+
 /// Thrown by the checked wrappers below; the message is the reason.
 class IllegalStep : public std::runtime_error {
 public:

@@ -7,6 +7,12 @@
 
 namespace ascat {
 
+Configuration successor(const Configuration& c, const GeneratedAction& a, const GeneratedOutcome& o) {
+  Configuration s = c;
+  s[static_cast<std::size_t>(robot_of(a.step))] = o.robot;
+  return s;
+}
+
 std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c) const {
   std::vector<GeneratedAction> out;
   // Actions hold exact rationals, whose moves are not noexcept: a vector
@@ -45,9 +51,7 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
           GeneratedAction a{lc, i, {}, alts[i].residual};
           a.outcomes.reserve(alts[i].outcomes.size());
           for (const Outcome& o : alts[i].outcomes) {
-            Configuration s = c;
-            apply_look_compute(s, lc, o.destination);
-            a.outcomes.push_back({o.probability, o.destination, o.coins, std::move(s)});
+            a.outcomes.push_back({o.probability, o.destination, o.coins, after_look_compute(c[k], lc, o.destination)});
           }
           out.push_back(std::move(a));
         }
@@ -55,10 +59,8 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
     } else {
       for (const MoveStep& m : propose_moves(c, model_, robot, proposals_)) {
         assert(!check_move(c, model_, m));
-        Configuration s = c;
-        apply_move(s, m);
         GeneratedAction a{m, 0, {}, Rational(0)};
-        a.outcomes.push_back({Rational(1), m.to, Rational(0), std::move(s)});
+        a.outcomes.push_back({Rational(1), m.to, Rational(0), after_move(c[k], m)});
         out.push_back(std::move(a));
       }
     }

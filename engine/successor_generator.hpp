@@ -18,7 +18,7 @@ struct GeneratedOutcome {
   Rational probability;
   Point destination;  ///< local (computes); the stop (moves)
   Rational coins{0};
-  Configuration successor;
+  Robot robot;  ///< the acting robot after the step; the other robots are unchanged
 };
 
 /// One scheduler action: a Look-Compute with a frame (and, for algorithms
@@ -29,6 +29,9 @@ struct GeneratedAction {
   std::vector<GeneratedOutcome> outcomes;
   Rational residual{0};  ///< mass cut off by Expansion::max_outcomes (an escape)
 };
+
+/// The successor configuration of `c` by the outcome `o` of its action `a`.
+Configuration successor(const Configuration& c, const GeneratedAction& a, const GeneratedOutcome& o);
 
 class SuccessorGenerator {
 public:

@@ -73,7 +73,7 @@ void expect_well_formed(const Explorer& ex) {
         if (!acts[i].targets[j]) continue;
         EXPECT_EQ(*acts[i].targets[j], g.targets[k++]);
         // The map sends the successor onto the stored state.
-        const Configuration& succ = acts[i].action.outcomes[j].successor;
+        const Configuration succ = successor(c, acts[i].action, acts[i].action.outcomes[j]);
         const Configuration stored = ex.state(*acts[i].targets[j]);
         for (std::size_t r = 0; r < succ.size(); ++r) {
           EXPECT_EQ(acts[i].maps[j].apply(succ[r].l), stored[r].l);

@@ -149,8 +149,43 @@ TEST(EncodeCanonical, FastPathAgreesWithExactPath) {
       encode_configuration(can.configuration, exact);
       ASSERT_EQ(fast, exact) << "trial " << trial << " quotient " << to_string(quo);
       ASSERT_EQ(bits, coordinate_bits(can.configuration)) << "trial " << trial;
+      // The integer form the search uses, over a denominator with a common
+      // factor (as successors built from a patch have), writes the same
+      // bytes, and says too_large exactly when the coordinate bits exceed
+      // the limit.
+      if (auto ic = to_integer_configuration(c)) {
+        const std::int64_t f = 1 + trial % 4;
+        ic->den *= f;
+        for (GaussianInteger& p : ic->points) {
+          p.x *= f;
+          p.y *= f;
+        }
+        for (const std::size_t limit : {std::size_t{128}, bits, bits - 1}) {
+          std::string integer;
+          const IntegerEncoding r = encode_canonical(*ic, quo, limit, integer);
+          if (bits <= limit) {
+            ASSERT_EQ(r, IntegerEncoding::within) << "trial " << trial;
+            ASSERT_EQ(integer, exact) << "trial " << trial;
+          } else {
+            ASSERT_EQ(r, IntegerEncoding::too_large) << "trial " << trial;
+            ASSERT_TRUE(integer.empty());
+          }
+        }
+      }
     }
   }
+}
+
+TEST(DecodeIntegerConfiguration, InvertsTheEncoding) {
+  const Configuration c{{pt(0, 0), Point(q(1, 2), q(-3, 4))}, {pt(2, 1), pt(2, 1)}};
+  std::string bytes;
+  encode_configuration(c, bytes);
+  IntegerConfiguration ic;
+  ASSERT_TRUE(decode_integer_configuration(bytes, 2, ic));
+  EXPECT_EQ(to_configuration(ic), c);
+  bytes.clear();
+  encode_configuration({{pt(0, 0), Point(Rational(mpz_class(1) << 80), q(0))}}, bytes);
+  EXPECT_FALSE(decode_integer_configuration(bytes, 1, ic));  // the large form
 }
 
 }  // namespace
