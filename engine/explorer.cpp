@@ -305,12 +305,14 @@ void Explorer::explore(const Configuration& start,
   StateId next = 0;
   for (; next < store_.size(); ++next) {
     // Limits are checked between states, so that the graph only ever holds
-    // wholly expanded states.
+    // wholly expanded states.  The clock and the interrupt flag cost tens of
+    // nanoseconds against microseconds per state, so they are read before
+    // every state; resident memory (a read of /proc) every 64 states.
+    const auto now = Clock::now();
+    const double secs = std::chrono::duration<double>(now - t0).count();
+    if (progress_.interrupt && progress_.interrupt->load()) { stop = StopReason::interrupted; break; }
+    if (limits_.time_limit > 0 && secs > limits_.time_limit) { stop = StopReason::time_limit; break; }
     if ((next & 63) == 0) {
-      const auto now = Clock::now();
-      const double secs = std::chrono::duration<double>(now - t0).count();
-      if (progress_.interrupt && progress_.interrupt->load()) { stop = StopReason::interrupted; break; }
-      if (limits_.time_limit > 0 && secs > limits_.time_limit) { stop = StopReason::time_limit; break; }
       if (limits_.memory_limit_mb > 0 && resident_bytes() > limits_.memory_limit_mb * 1024 * 1024) {
         stop = StopReason::memory_limit;
         break;
