@@ -7,11 +7,13 @@
 #include "engine/end_components.hpp"
 #include "engine/explorer.hpp"
 #include "engine/good_end_component.hpp"
+#include "engine/robot_subsets.hpp"
 #include "engine/start.hpp"
 #include "engine/witness_writer.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <chrono>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
@@ -61,6 +63,18 @@ std::vector<Rational> parse_rational_list(const std::string& opt, const std::str
   return v;
 }
 
+/// Which robots the scheduler activates in a path search.
+enum class Strategy {
+  all_robots,     ///< one search with every robot (or the --active ones)
+  fewest_robots,  ///< one search per set of robots, fewest first (robot_subsets.hpp)
+};
+
+Strategy parse_strategy(const std::string& s) {
+  if (s == "all-robots") return Strategy::all_robots;
+  if (s == "fewest-robots") return Strategy::fewest_robots;
+  throw InputError("unknown --strategy '" + s + "' (expected fewest-robots or all-robots)");
+}
+
 std::string join(const std::vector<Rational>& v) {
   if (v.empty()) return "none";
   std::string s;
@@ -82,6 +96,8 @@ int run_search(const std::vector<std::string>& args) {
       ("scales", po::value<std::string>()->default_value("none"), "extended: extra frame scales, e.g. 2,1/2")
       ("fractions", po::value<std::string>()->default_value("none"), "extended: extra stops at these fractions of the way, e.g. 1/2,1/3")
       ("active", po::value<std::string>(), "safe-zone/new-multiplicity: only these robots act, e.g. 0,2 (a path needs no fairness)")
+      ("strategy", po::value<std::string>(),
+       "safe-zone/new-multiplicity: fewest-robots (default: one search per set of active robots, fewest first) | all-robots (one search)")
       ("quotient", po::value<std::string>(), "similarity|direct-similarity|translation (default: similarity; translation when --min-move > 0)")
       ("arithmetic", po::value<std::string>()->default_value("integer-first"),
        "integer-first (64/128-bit integers where they suffice, exact rationals otherwise) | exact (GMP rationals only; same results, slower: for cross-checks)")
@@ -106,6 +122,16 @@ int run_search(const std::vector<std::string>& args) {
   for (const Rational& q : po.scales) if (q <= 0) throw InputError("--scales must be positive");
   for (const Rational& q : po.fractions) {
     if (q <= 0 || q >= 1) throw InputError("--fractions must lie strictly between 0 and 1, not " + format_rational(q));
+  }
+  Strategy strategy = Strategy::all_robots;
+  if (vm.count("strategy")) {
+    strategy = parse_strategy(vm["strategy"].as<std::string>());
+    if (question == Question::scatter) {
+      throw InputError("--strategy chooses the robots of a path search: fairness needs all of them for --question scatter");
+    }
+    if (vm.count("active")) throw InputError("--strategy and --active are incompatible (--active fixes the robots that act)");
+  } else if (question != Question::scatter && !vm.count("active")) {
+    strategy = Strategy::fewest_robots;
   }
   if (vm.count("active")) {
     if (question == Question::scatter) {
@@ -148,13 +174,10 @@ int run_search(const std::vector<std::string>& args) {
   }
   const bool json = vm.count("json") > 0;
 
-  SuccessorGenerator gen(s.model, *s.algorithm, po, s.expansion);
   ProgressOptions prog;
   prog.show = vm.count("quiet") == 0;
   prog.interrupt = &g_interrupted;
   g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, on_sigint);
-  Explorer ex(gen, quotient, lim, prog, arithmetic);
   std::optional<std::pair<StateId, std::size_t>> goal_hit;
   std::function<bool(const Configuration&, const ExpandedAction&)> goal;
   if (question == Question::safe_zone) {
@@ -185,9 +208,71 @@ int run_search(const std::vector<std::string>& args) {
   if (question == Question::scatter) {
     checkpoint = [](const GameGraph& partial) { return good_end_component(partial, end_components(partial)).has_value(); };
   }
-  ex.explore(start, goal, checkpoint);
+  // A path needs no fairness, so a path in which only some robots act is
+  // an execution of them all.  The fewest-robots strategy tries small sets
+  // of active robots first (their games are far smaller) and ends with all
+  // of them, the only search whose completeness says there is no path.  It
+  // deepens all its searches together, in rounds of 4096, 16384, ... states
+  // up to --max-states, so that a small set with an endless game and no
+  // path does not hold the others back by exhausting the limit first.
+  std::vector<std::vector<int>> pending{po.active};
+  std::vector<std::size_t> budgets{lim.max_states};
+  if (strategy == Strategy::fewest_robots) {
+    pending = fewest_robots_first(start);
+    budgets.clear();
+    for (std::size_t b = 4096; b < lim.max_states; b *= 4) budgets.push_back(b);
+    budgets.push_back(lim.max_states);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<SuccessorGenerator> generator;
+  std::unique_ptr<Explorer> explorer;  // the last search, which the report describes
+  std::size_t searches = 0, rounds = 0, states_all_searches = 0;
+  bool stopped = false;
+  auto previous = std::signal(SIGINT, on_sigint);
+  for (const std::size_t budget : budgets) {
+    if (stopped || pending.empty()) break;
+    ++rounds;
+    std::vector<std::vector<int>> deeper;
+    for (const std::vector<int>& active : pending) {
+      ProposalOptions pa = po;
+      pa.active = active.size() == static_cast<std::size_t>(s.robots) ? std::vector<int>{} : active;
+      ExplorationLimits la = lim;
+      la.max_states = budget;
+      if (lim.time_limit > 0) {
+        // One deadline for all the searches; a search started after it
+        // stops before its first state, so that the report shows it
+        // incomplete.
+        const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        la.time_limit = std::max(lim.time_limit - spent, 1e-9);
+      }
+      if (prog.show && strategy == Strategy::fewest_robots) {
+        std::cerr << "[ascat] round " << rounds << " (up to " << budget << " states): robots";
+        for (int r : active) std::cerr << " " << r;
+        std::cerr << "\n";
+      }
+      explorer.reset();
+      generator = std::make_unique<SuccessorGenerator>(s.model, *s.algorithm, pa, s.expansion);
+      explorer = std::make_unique<Explorer>(*generator, quotient, la, prog, arithmetic);
+      explorer->explore(start, goal, checkpoint);
+      ++searches;
+      states_all_searches += explorer->stats().states;
+      po.active = pa.active;
+      const StopReason stop = explorer->stats().stop;
+      if (stop == StopReason::goal || stop == StopReason::time_limit || stop == StopReason::interrupted ||
+          stop == StopReason::memory_limit) {
+        stopped = true;
+        break;
+      }
+      if (stop == StopReason::max_states && budget < lim.max_states) deeper.push_back(active);
+    }
+    pending.swap(deeper);
+  }
   std::signal(SIGINT, previous);
+  const Explorer& ex = *explorer;
   const ExplorationStats& st = ex.stats();
+  // Only a complete search with every robot active shows that nothing is
+  // reachable.
+  const bool complete = st.complete() && po.active.empty();
   const GameGraph& g = ex.graph();
 
   std::string verdict;
@@ -220,7 +305,7 @@ int run_search(const std::vector<std::string>& args) {
     path_steps = cp.steps;
     verdict = "counterexample";
   }
-  if (verdict.empty()) verdict = st.complete() ? "none-complete" : "none-incomplete";
+  if (verdict.empty()) verdict = complete ? "none-complete" : "none-incomplete";
 
   if (witness && vm.count("witness")) {
     write_file_atomically(vm["witness"].as<std::string>(), witness->document.dump(2) + "\n");
@@ -239,7 +324,7 @@ int run_search(const std::vector<std::string>& args) {
     j["question"] = vm["question"].as<std::string>();
     j["states"] = st.states;
     j["transitions"] = st.transitions;
-    j["complete"] = st.complete();
+    j["complete"] = complete;
     j["seconds"] = st.seconds;
     j["expanded"] = st.expanded;
     j["actions"] = st.actions;
@@ -256,6 +341,15 @@ int run_search(const std::vector<std::string>& args) {
     j["start"] = start_spec;
     j["proposals"] = to_string(po.set);
     j["quotient"] = to_string(quotient);
+    if (question != Question::scatter) {
+      Json active = Json::array();
+      for (int r : po.active) active.push_back(r);
+      j["strategy"] = Json{{"name", strategy == Strategy::fewest_robots ? "fewest-robots" : "all-robots"},
+                           {"searches", searches},
+                           {"rounds", rounds},
+                           {"states_all_searches", states_all_searches},
+                           {"active", active}};
+    }
     j["arithmetic"] = Json{{"path", to_string(arithmetic)}, {"integer_states", ex.integer_states()},
                            {"exact_fallbacks", ex.exact_fallbacks()}};
     if (witness) {
@@ -270,6 +364,7 @@ int run_search(const std::vector<std::string>& args) {
 
   if (verdict == "counterexample") std::cout << "COUNTEREXAMPLE\n";
   else if (verdict == "none-complete") std::cout << "NO COUNTEREXAMPLE (complete)\n";
+  else if (st.complete()) std::cout << "NO COUNTEREXAMPLE (incomplete: the search with every robot active did not run)\n";
   else std::cout << "NO COUNTEREXAMPLE (incomplete: " << st.unexplored() << " unexplored)\n";
   std::cout << "question: " << question_text(question) << "\n"
             << "algorithm: " << alg.str() << "\n"
@@ -281,7 +376,14 @@ int run_search(const std::vector<std::string>& args) {
     std::cout << ", active robots:";
     for (int r : po.active) std::cout << " " << r;
   }
-  std::cout << ", quotient: " << to_string(quotient) << "\n"
+  std::cout << ", quotient: " << to_string(quotient) << "\n";
+  if (question != Question::scatter) {
+    std::cout << "strategy: " << (strategy == Strategy::fewest_robots ? "fewest robots first" : "all robots") << ", "
+              << searches << (searches == 1 ? " search" : " searches") << " in " << rounds
+              << (rounds == 1 ? " round" : " rounds") << " (" << states_all_searches
+              << " states in all); the figures below are the last search's\n";
+  }
+  std::cout
             << "limits: max-states " << lim.max_states << ", max-depth "
             << (vm.count("max-depth") ? std::to_string(lim.max_depth) : std::string("none")) << ", max-coord-bits "
             << lim.max_coord_bits << ", max-outcomes " << s.expansion.max_outcomes << ", time-limit "

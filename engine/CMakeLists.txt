@@ -1,7 +1,7 @@
 add_library(ascat_engine
   model_rules.cpp json_io.cpp start.cpp sample_outcome.cpp simulator.cpp
   state_store.cpp successor_generator.cpp integer_successors.cpp explorer.cpp end_components.cpp good_end_component.cpp
-  witness_writer.cpp concrete_path.cpp
+  witness_writer.cpp concrete_path.cpp robot_subsets.cpp
   certificate_check.cpp
   # ENGINE SOURCES
 )

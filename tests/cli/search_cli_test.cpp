@@ -562,6 +562,38 @@ TEST(SearchCli, Dp09NewMultiplicityFromStacksOfTwoAndThree) {
   EXPECT_EQ(bad.status, 2) << show("--active with scatter", bad);
 }
 
+// Without --active, path questions try sets of active robots fewest first:
+// with one robot of the first stack and two of the second, the first pair
+// of different stacks finds the meeting.
+TEST(SearchCli, PathQuestionsTryTheFewestRobotsFirst) {
+  const std::string cmd = "search --algorithm dp09 --start stacks:1,2 --question new-multiplicity";
+  Json j = search_json(cmd);
+  EXPECT_EQ(j.at("verdict"), "counterexample") << j.dump();
+  EXPECT_EQ(j.at("strategy").at("name"), "fewest-robots");
+  EXPECT_EQ(j.at("strategy").at("active"), Json::array({0, 1}));
+  EXPECT_GT(j.at("strategy").at("searches"), 1);
+  // A search that finds nothing is complete only when the one with every
+  // robot active is: all 7 sets of the line's 3 robots run, the last
+  // with all of them.
+  j = search_json("search --algorithm alg1 --u alternating --start line --robots 3 --question safe-zone");
+  EXPECT_EQ(j.at("verdict"), "none-complete");
+  EXPECT_EQ(j.at("strategy").at("searches"), 7);
+  EXPECT_EQ(j.at("strategy").at("active"), Json::array());
+  // A deadline before the search with every robot: incomplete, whatever
+  // the smaller searches found.
+  j = search_json("search --algorithm dp09 --start stacks:2,3 --question new-multiplicity --time-limit 0.5");
+  EXPECT_EQ(j.at("verdict"), "none-incomplete");
+  EXPECT_EQ(j.at("complete"), false);
+  // --strategy all-robots is the single search of every robot.
+  j = search_json(cmd + " --strategy all-robots --max-states 3000");
+  EXPECT_EQ(j.at("strategy").at("searches"), 1);
+  EXPECT_EQ(j.at("strategy").at("active"), Json::array());
+  // Refused: for the fairness question, and together with --active.
+  EXPECT_EQ(run("search --algorithm dp09 --strategy fewest-robots").status, 2);
+  EXPECT_EQ(run(cmd + " --strategy fewest-robots --active 0,1").status, 2);
+  EXPECT_EQ(run(cmd + " --strategy nope").status, 2);
+}
+
 // ---------------------------------------------------------------------------
 // 14: verify rejects tampered certificates.
 
