@@ -100,7 +100,7 @@ int run_search(const std::vector<std::string>& args) {
        "safe-zone/new-multiplicity: fewest-robots (default: one search per set of active robots, fewest first) | all-robots (one search)")
       ("quotient", po::value<std::string>(), "similarity|direct-similarity|translation (default: similarity; translation when --min-move > 0)")
       ("arithmetic", po::value<std::string>()->default_value("integer-first"),
-       "integer-first (64/128-bit integers where they suffice, exact rationals otherwise) | exact (GMP rationals only; same results, slower: for cross-checks)")
+       "integer-first (successors in 64/128-bit integers where they suffice, GMP rationals otherwise) | exact (the reference generator in GMP rationals for every state; same results, slower: for cross-checks)")
       ("max-states", po::value<std::size_t>()->default_value(2000000), "states stored at most")
       ("max-depth", po::value<std::size_t>(), "breadth-first depth explored at most")
       ("max-coord-bits", po::value<std::size_t>()->default_value(128), "drop successors with larger canonical coordinates")

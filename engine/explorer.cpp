@@ -196,6 +196,32 @@ bool Explorer::expand_integer(const IntegerConfiguration& c, IntegerSuccessors& 
   std::size_t slots = 64;
   while (slots < 2 * int_actions_.actions.size()) slots *= 2;
   key_slots_.assign(slots, ~0u);
+  // Many frames send an outcome to the same point (every frame that makes
+  // some outcome land on a given point of interest), so equal patches are
+  // frequent: their successor is encoded and looked up once per state.
+  std::size_t patch_slots = 64;
+  while (patch_slots < 2 * int_actions_.outcomes.size()) patch_slots *= 2;
+  patch_slots_.assign(patch_slots, ~0u);
+  patches_.clear();
+  auto id_of_patch = [&](int robot, const IntegerOutcome& o) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (const std::int64_t v : {static_cast<std::int64_t>(robot), o.mult, o.l.x, o.l.y, o.d.x, o.d.y}) {
+      h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
+    }
+    std::size_t slot = (h ^ (h >> 29)) & (patch_slots - 1);
+    for (;; slot = (slot + 1) & (patch_slots - 1)) {
+      const std::uint32_t i = patch_slots_[slot];
+      if (i == ~0u) break;
+      const Patch& p = patches_[i];
+      if (p.robot == robot && p.outcome.mult == o.mult && p.outcome.l == o.l && p.outcome.d == o.d) return p.id;
+    }
+    bool exact = false;
+    const std::optional<StateId> id = successor_id(c, robot, o, id_of, &exact);
+    exact_fallbacks_ += exact;
+    patch_slots_[slot] = static_cast<std::uint32_t>(patches_.size());
+    patches_.push_back({robot, o, id});
+    return id;
+  };
   for (const IntegerAction& a : int_actions_.actions) {
     targets_.clear();
     const std::size_t at = keys_.size();
@@ -203,9 +229,7 @@ bool Explorer::expand_integer(const IntegerConfiguration& c, IntegerSuccessors& 
     keys_.push_back((static_cast<std::uint64_t>(a.robot) << 33) | (static_cast<std::uint64_t>(a.compute) << 32) | a.residual);
     for (std::uint32_t i = a.begin; i < a.end; ++i) {
       const IntegerOutcome& o = int_actions_.outcomes[i];
-      bool exact = false;
-      const std::optional<StateId> id = successor_id(c, a.robot, o, id_of, &exact);
-      exact_fallbacks_ += exact;
+      const std::optional<StateId> id = id_of_patch(a.robot, o);
       targets_.push_back(id);
       keys_.push_back((static_cast<std::uint64_t>(id ? *id + 1ULL : 0ULL) << 32) | o.probability);
     }

@@ -33,7 +33,7 @@ std::string to_string(StopReason r);
 /// and statistics (a test compares them); `integer_first` is faster.
 enum class ArithmeticPath {
   integer_first,  ///< IntegerSuccessors where it covers the setting and values fit; exact otherwise
-  exact_only,     ///< SuccessorGenerator and GMP rationals throughout
+  exact_only,     ///< the reference SuccessorGenerator (GMP rationals) for every state
 };
 ArithmeticPath parse_arithmetic_path(const std::string& s);  ///< "integer-first" | "exact"; throws InputError
 std::string to_string(ArithmeticPath p);
@@ -142,6 +142,13 @@ private:
   std::vector<std::optional<StateId>> targets_;
   std::vector<std::uint64_t> keys_;        ///< per action: length, header, sorted (target, probability)
   std::vector<std::uint32_t> key_slots_;   ///< open addressing over keys_ offsets; ~0u is empty
+  struct Patch {
+    int robot;
+    IntegerOutcome outcome;
+    std::optional<StateId> id;
+  };
+  std::vector<Patch> patches_;              ///< successors of the current state already looked up
+  std::vector<std::uint32_t> patch_slots_;  ///< open addressing over patches_; ~0u is empty
   StateStore store_;
   GameGraph graph_;
   ExplorationStats stats_;
