@@ -268,6 +268,7 @@ int run_search(const std::vector<std::string>& args) {
     pending.swap(deeper);
   }
   std::signal(SIGINT, previous);
+  const double seconds_all_searches = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Explorer& ex = *explorer;
   const ExplorationStats& st = ex.stats();
   // Only a complete search with every robot active shows that nothing is
@@ -348,6 +349,7 @@ int run_search(const std::vector<std::string>& args) {
                            {"searches", searches},
                            {"rounds", rounds},
                            {"states_all_searches", states_all_searches},
+                           {"seconds_all_searches", seconds_all_searches},
                            {"active", active}};
     }
     j["arithmetic"] = Json{{"path", to_string(arithmetic)}, {"integer_states", ex.integer_states()},
@@ -380,8 +382,9 @@ int run_search(const std::vector<std::string>& args) {
   if (question != Question::scatter) {
     std::cout << "strategy: " << (strategy == Strategy::fewest_robots ? "fewest robots first" : "all robots") << ", "
               << searches << (searches == 1 ? " search" : " searches") << " in " << rounds
-              << (rounds == 1 ? " round" : " rounds") << " (" << states_all_searches
-              << " states in all); the figures below are the last search's\n";
+              << (rounds == 1 ? " round" : " rounds") << " (" << states_all_searches << " states, "
+              << std::fixed << std::setprecision(2) << seconds_all_searches
+              << " s in all); the figures below are the last search's\n";
   }
   std::cout
             << "limits: max-states " << lim.max_states << ", max-depth "
