@@ -135,17 +135,20 @@ std::optional<StateId> Explorer::successor_id(const IntegerConfiguration& c, int
   if (r == IntegerEncoding::too_large) return std::nullopt;
   // A value left the integer ranges: the same successor in GMP rationals.
   if (exact) *exact = true;
-  Configuration s = to_configuration(c);
   const mpz_class den = mpz_class(static_cast<long>(c.den)) * static_cast<long>(o.mult);
   auto value = [&](std::int64_t v) {
     Rational q(mpz_class(static_cast<long>(v)), den);
     q.canonicalize();
     return q;
   };
-  s[static_cast<std::size_t>(k)].l = Point(value(o.l.x), value(o.l.y));
-  s[static_cast<std::size_t>(k)].d = Point(value(o.d.x), value(o.d.y));
+  const Robot robot{Point(value(o.l.x), value(o.l.y)), Point(value(o.d.x), value(o.d.y))};
+  return exact_successor_id(to_configuration(c), k, robot, id_of);
+}
+
+std::optional<StateId> Explorer::exact_successor_id(Configuration c, int k, const Robot& r, const IdOf& id_of) const {
+  c[static_cast<std::size_t>(k)] = r;
   encoding_.clear();
-  if (encode_canonical(s, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
+  if (encode_canonical(c, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
   return std::nullopt;
 }
 
@@ -177,11 +180,7 @@ std::optional<StateId> Explorer::successor_id(const Configuration& c, const std:
       }
     }
   }
-  Configuration s = c;
-  s[static_cast<std::size_t>(k)] = r;
-  encoding_.clear();
-  if (encode_canonical(s, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
-  return std::nullopt;
+  return exact_successor_id(c, k, r, id_of);
 }
 
 bool Explorer::expand_integer(const IntegerConfiguration& c, IntegerSuccessors& fast, const IdOf& id_of) {

@@ -118,6 +118,8 @@ private:
   /// successor was encoded from GMP rationals.
   std::optional<StateId> successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
                                       const IdOf& id_of, bool* exact) const;
+  /// The id of `c` with robot `k` replaced by `r`, encoded from GMP rationals.
+  std::optional<StateId> exact_successor_id(Configuration c, int k, const Robot& r, const IdOf& id_of) const;
   /// The same for a successor given by its acting robot's new state.
   std::optional<StateId> successor_id(const Configuration& c, const std::optional<IntegerConfiguration>& ic, int k,
                                       const Robot& r, const IdOf& id_of) const;

@@ -233,14 +233,17 @@ void IntegerSuccessors::compute_actions(const IntegerConfiguration& c, int k, In
   const std::size_t hands = plane ? 2 : 1;
   const std::size_t scales = extended ? 1 + proposals_.scales.size() : 1;
   const int flips = extended && plane ? 2 : 1;
+  // Points of interest equal to p give no coincidence frame (parts and e
+  // are below 2^61, so the products fit).
+  auto at_p = [&](const ScaledPoint& t) {
+    return static_cast<i128>(t.n.x) == static_cast<i128>(p.x) * t.e &&
+           static_cast<i128>(t.n.y) == static_cast<i128>(p.y) * t.e;
+  };
   auto base = [&](std::size_t s, int flip, int turn) {
     const std::size_t first = ((s * kFlips + static_cast<std::size_t>(flip)) * kTurns + static_cast<std::size_t>(turn)) * v.base_kinds;
     emit_compute(c, k, v, first, nullptr, out);
     for (const ScaledPoint& t : poi_) {
-      if (static_cast<i128>(t.n.x) == static_cast<i128>(p.x) * t.e &&
-          static_cast<i128>(t.n.y) == static_cast<i128>(p.y) * t.e) {
-        continue;  // t = p
-      }
+      if (at_p(t)) continue;
       for (std::size_t b = 1; b < v.base_kinds; b += hands) {
         emit_compute(c, k, v, first + b, &t, out);
         if (plane) emit_compute(c, k, v, first + b + 1, &t, out);
@@ -262,10 +265,7 @@ void IntegerSuccessors::compute_actions(const IntegerConfiguration& c, int k, In
       };
       turns_of(0, nullptr);
       for (const ScaledPoint& t : poi_) {
-        if (static_cast<i128>(t.n.x) == static_cast<i128>(p.x) * t.e &&
-            static_cast<i128>(t.n.y) == static_cast<i128>(p.y) * t.e) {
-          continue;
-        }
+        if (at_p(t)) continue;
         for (std::size_t b = 1; b < v.base_kinds; ++b) turns_of(b, &t);
       }
     }
