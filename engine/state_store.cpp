@@ -1,8 +1,11 @@
 #include "engine/state_store.hpp"
 
+#include "engine/checkpoint.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cstring>
+#include <limits>
 
 namespace ascat {
 
@@ -224,11 +227,8 @@ bool encode_integers(const GaussianInteger* pts, std::size_t m, std::int64_t den
 }  // namespace
 
 std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out) {
-  if (const auto ic = to_integer_configuration(c)) {
-    std::size_t bits = 0;
-    bool within = false;
-    if (encode_integers(ic->points.data(), ic->points.size(), ic->den, q, out, 0, within, &bits)) return bits;
-  }
+  // The reference encoding: GMP rationals only.  It must not share the
+  // integer encoder below, since the tests check that encoder against it.
   const Canonical can = canonical_form(c, q);
   encode_configuration(can.configuration, out);
   return coordinate_bits(can.configuration);
@@ -303,6 +303,71 @@ void StateStore::grow() {
 
 std::size_t StateStore::memory_bytes() const {
   return arena_.capacity() + offsets_.capacity() * sizeof(std::uint64_t) + slots_.capacity() * sizeof(StateId);
+}
+
+std::size_t StateStore::insert_growth(std::size_t length) const {
+  std::size_t bytes = 0;
+  if (arena_.size() + length > arena_.capacity()) bytes += std::max(2 * arena_.size(), arena_.size() + length);
+  if (offsets_.size() == offsets_.capacity()) bytes += 2 * offsets_.capacity() * sizeof(std::uint64_t);
+  if (2 * (size() + 1) > slots_.size()) bytes += 2 * slots_.size() * sizeof(StateId);
+  return bytes;
+}
+
+void StateStore::truncate(std::size_t n) {
+  assert(n >= 1 && n <= size());
+  const std::size_t mask = slots_.size() - 1;
+  // Last inserted first, each by backward-shift deletion: the table is then
+  // exactly what it was before these insertions (when it did not grow).
+  for (std::size_t id = size(); id-- > n;) {
+    std::size_t i = hash_bytes(encoding(static_cast<StateId>(id))) & mask;
+    while (slots_[i] != id + 1) i = (i + 1) & mask;
+    for (std::size_t j = i;;) {
+      slots_[i] = 0;
+      std::size_t k;
+      do {
+        j = (j + 1) & mask;
+        if (slots_[j] == 0) goto erased;
+        k = hash_bytes(encoding(slots_[j] - 1)) & mask;
+        // The entry at j may fill the hole at i unless its home k lies
+        // cyclically in ]i, j].
+      } while (i <= j ? (i < k && k <= j) : (i < k || k <= j));
+      slots_[i] = slots_[j];
+      i = j;
+    }
+  erased:;
+  }
+  arena_.resize(offsets_[n]);
+  offsets_.resize(n + 1);
+}
+
+void StateStore::save(CheckpointWriter& out) const {
+  out.raw_vector(offsets_);
+  out.raw_vector(arena_);
+}
+
+bool StateStore::load(CheckpointReader& in) {
+  std::vector<std::uint64_t> offsets = in.raw_vector<std::uint64_t>(std::size_t{1} << 32);
+  std::vector<std::uint8_t> arena = in.raw_vector<std::uint8_t>(std::numeric_limits<std::size_t>::max());
+  if (offsets.empty() || offsets.front() != 0 || offsets.back() != arena.size()) return false;
+  for (std::size_t i = 1; i < offsets.size(); ++i) {
+    if (offsets[i] < offsets[i - 1]) return false;
+  }
+  arena_ = std::move(arena);
+  offsets_ = std::move(offsets);
+  // The table size an uninterrupted run would have: doubled from 1024
+  // while the load exceeds 1/2.
+  std::size_t slots = 1024;
+  while (2 * size() > slots) slots *= 2;
+  slots_.assign(slots, 0);
+  const std::size_t mask = slots - 1;
+  for (StateId id = 0; id < size(); ++id) {
+    std::size_t i = hash_bytes(encoding(id)) & mask;
+    for (; slots_[i] != 0; i = (i + 1) & mask) {
+      if (encoding(slots_[i] - 1) == encoding(id)) return false;
+    }
+    slots_[i] = id + 1;
+  }
+  return true;
 }
 
 }  // namespace ascat

@@ -18,6 +18,9 @@ namespace ascat {
 
 using StateId = std::uint32_t;
 
+class CheckpointWriter;
+class CheckpointReader;
+
 /// Appends the exact encoding of `c` to `out`: the common denominator D of
 /// all coordinates, then the integers D*x of dx0, dy0, lx1, ly1, ... (l0 is
 /// the origin in every canonical form and is skipped), each as a zigzag
@@ -25,9 +28,9 @@ using StateId = std::uint32_t;
 void encode_configuration(const Configuration& c, std::string& out);
 
 /// The encoding of canonical_form(c, q).configuration, byte for byte, and
-/// its coordinate_bits(); computed in 64/128-bit integers when every value
-/// fits (the common case: no allocation), by the exact rational path
-/// otherwise.  Appends to `out`.  Cost: O(n).
+/// its coordinate_bits(), computed in GMP rationals only: the reference that
+/// the integer encoder below is tested against.  Appends to `out`.
+/// Cost: O(n) rational operations.
 std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out);
 
 enum class IntegerEncoding {
@@ -38,7 +41,8 @@ enum class IntegerEncoding {
 
 /// The same encoding as encode_canonical(to_configuration(c), q, out), when
 /// it can be computed in 64/128-bit integers and its coordinate bits are at
-/// most `max_bits`.  No allocation beyond `out`'s growth.  Cost: O(n).
+/// most `max_bits`.  No allocation beyond `out`'s growth.  Precondition:
+/// c.points.size() <= 64 (more gives `overflow`).  Cost: O(n) gcds.
 IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, std::size_t max_bits, std::string& out);
 
 /// Inverse of encode_configuration for `n` robots as integers over the
@@ -66,6 +70,21 @@ public:
   std::size_t size() const { return offsets_.size() - 1; }
   /// Bytes held by the store (arena, offsets, hash table), for reports.
   std::size_t memory_bytes() const;
+
+  /// Bytes that insert() of an encoding of `length` bytes would allocate
+  /// (the doublings of the arena, the offsets, the hash table), 0 when it
+  /// allocates nothing; for memory limits checked before the allocation.
+  /// Cost: O(1).
+  std::size_t insert_growth(std::size_t length) const;
+  /// Removes the states with ids >= n (the last ones inserted), as if they
+  /// had never been inserted; allocates nothing.  Precondition: n >= 1 and
+  /// n <= size().  Cost: O(removed states) probes.
+  void truncate(std::size_t n);
+  /// Writes the arena and the offsets (the hash table is rebuilt by load()).
+  void save(CheckpointWriter& out) const;
+  /// Replaces the store by what save() wrote; false when that is not a
+  /// store (offsets out of order, an encoding stored twice).  Cost: O(size).
+  bool load(CheckpointReader& in);
 
 private:
   void grow();

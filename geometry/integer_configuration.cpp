@@ -16,12 +16,16 @@ std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
 }
 
 u128 gcd128(u128 a, u128 b) {
+  // Euclid's algorithm while an operand needs more than 64 bits, then the
+  // binary algorithm.  When b reaches 0 first, a is the gcd and may itself
+  // need all 128 bits: it must be returned whole, not narrowed to 64 bits.
   constexpr u128 k64 = static_cast<u128>(1) << 64;
   while (b != 0 && (a >= k64 || b >= k64)) {
     const u128 t = a % b;
     a = b;
     b = t;
   }
+  if (b == 0) return a;
   return gcd64(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b));
 }
 

@@ -74,10 +74,13 @@ inline std::int64_t narrow(i128 v) {
 
 }  // namespace checked
 
-inline u128 abs128(i128 v) { return v < 0 ? static_cast<u128>(-v) : static_cast<u128>(v); }
+/// |v| as an unsigned value; exact for every i128, the most negative included
+/// (negating it in i128 would overflow, so the negation is done unsigned).
+inline u128 abs128(i128 v) { return v < 0 ? u128{0} - static_cast<u128>(v) : static_cast<u128>(v); }
 
-/// Greatest common divisor; gcd(0, 0) = 0.  Binary (Stein) algorithm on 64
-/// bits, Euclid's on 128 bits until the operands fit in 64.
+/// Greatest common divisor of the whole values; gcd(a, 0) = a, gcd(0, 0) = 0.
+/// Binary (Stein) algorithm on 64 bits, Euclid's on 128 bits until both
+/// operands fit in 64.  Cost: O(log) divisions.
 std::uint64_t gcd64(std::uint64_t a, std::uint64_t b);
 u128 gcd128(u128 a, u128 b);
 

@@ -170,6 +170,62 @@ TEST(IntegerSuccessors, SuccessorsThatOverflowFallBackOneByOne) {
   EXPECT_GT(explore(s, start, ArithmeticPath::integer_first).explorer->exact_fallbacks(), 0u);
 }
 
+// Fractions of the way make canonical coordinates grow quickly: after about
+// a thousand states of this search they pass 64 bits, where a gcd that was
+// narrowed to 64 bits once divided by zero or stored a configuration that
+// does not exist.  Both paths must agree to the last byte.
+TEST(IntegerSuccessors, FractionsGrowCoordinatesPast64Bits) {
+  Setting s{{"alg1", {{"u", "alternating"}}, 2}, model(2), proposals(ProposalSet::extended)};
+  s.proposals.fractions = {q(1, 2)};
+  s.max_states = 2500;
+  EXPECT_GT(expect_same(s, together(2)), 1000u);
+}
+
+// The vision algorithms take the exact generator on both paths, but the
+// integer-first path encodes their successors with the integer encoder.
+TEST(IntegerSuccessors, VisionAlgorithmsWithFractionsEncodeAlike) {
+  Setting line{{"alg2", {}, 3}, model(1, Moves::flexible), proposals(ProposalSet::extended)};
+  line.model.vision = Vision::locations;
+  line.proposals.fractions = {q(1, 2), q(1, 3)};
+  line.max_states = 1200;
+  expect_same(line, together(3));
+  Setting plane{{"alg3", {}, 3}, model(2, Moves::flexible), proposals(ProposalSet::extended)};
+  plane.model.vision = Vision::locations;
+  plane.proposals.fractions = {q(1, 2)};
+  plane.max_states = 600;
+  expect_same(plane, together(3));
+}
+
+// Start configurations whose coordinates lie near every boundary of the
+// integer representation (2^31, 2^32, 2^60, and 2^64 and 2^127 beyond 2^61, where the integer
+// path must give way), with fractions, scales and crossings, in every
+// quotient.
+TEST(IntegerSuccessors, StartsNearEveryMagnitudeInEveryQuotient) {
+  std::size_t integer = 0;
+  for (const int bits : {31, 32, 60, 64, 127}) {
+    const Rational m(mpz_class(1) << bits);
+    const Rational m1 = m - 1, half(mpz_class(1), mpz_class(2));
+    // Robot 1 moves across robot 2's path; robot 0 and 3 are idle.
+    const Configuration start{{pt(0, 0), pt(0, 0)},
+                              {Point(m, q(0)), Point(m1, m + 1)},
+                              {Point(q(3), m1), Point(m + half, q(1))},
+                              {Point(q(-5), q(7)), Point(q(-5), q(7))}};
+    for (Quotient quo : {Quotient::similarity, Quotient::direct_similarity, Quotient::translation}) {
+      Setting s{{"alg1", {{"u", "periodic:1,0;0,1;-1,-1"}}, 4}, model(2, Moves::flexible),
+                proposals(ProposalSet::extended)};
+      s.quotient = quo;
+      s.proposals.fractions = {q(1, 2), q(1, 3)};
+      s.proposals.scales = {q(2), q(1, 3)};
+      s.max_states = 150;
+      SCOPED_TRACE("coordinates near 2^" + std::to_string(bits) + ", quotient " + to_string(quo));
+      integer += expect_same(s, start);
+    }
+  }
+  // Coordinates near 2^31 and 2^32 fit the integer path for a while; the
+  // larger ones send almost every state to the exact path.  Both must run.
+  EXPECT_GT(integer, 20u);
+}
+
 TEST(IntegerSuccessors, CoversBlindModelsOnly) {
   const auto alg1 = make_algorithm({"alg1", {{"u", "alternating"}}, 3});
   const auto dp09 = make_algorithm({"dp09", {}, 3});

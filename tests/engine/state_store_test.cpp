@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <string>
 #include <vector>
 #include "tests/support/exact_values.hpp"
@@ -176,6 +178,78 @@ TEST(EncodeCanonical, FastPathAgreesWithExactPath) {
   }
 }
 
+// The same agreement at every coordinate size the integer encoder accepts:
+// parts near 2^31, 2^32, 2^40 and 2^60, and configurations that are a large
+// multiple M of a small one around their first point, so that the gcd of
+// the canonical numerators (about M^2) passes 2^64.  The reference is the
+// GMP encoder, which shares nothing with the integer one.
+TEST(EncodeCanonical, IntegerEncoderAgreesWithGmpAtEveryMagnitude) {
+  std::mt19937_64 rng(2026);
+  auto small = [&](int range) { return static_cast<std::int64_t>(rng() % (2 * range + 1)) - range; };
+  auto near = [&](int bits) {
+    const std::int64_t b = std::int64_t{1} << bits;
+    const std::int64_t v = b - 8 + static_cast<std::int64_t>(rng() % 16);
+    return rng() % 2 ? -v : v;
+  };
+  std::size_t within = 0, overflow = 0, large_gcd = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    const std::size_t n = 2 + static_cast<std::size_t>(trial % 4);
+    IntegerConfiguration ic;
+    const int bits = std::vector<int>{8, 31, 32, 33, 40, 59, 60}[static_cast<std::size_t>(trial) % 7];
+    const std::int64_t multiple = trial % 2 ? near(bits) : 1;
+    const GaussianInteger base{near(bits) / 2, small(1000)};
+    ic.den = trial % 3 == 0 ? 1 : std::abs(near(std::min(bits, 59))) | 1;
+    ic.points.resize(2 * n);
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      if (i % 2 == 1 && rng() % 3 == 0) {
+        ic.points[i] = ic.points[i - 1];  // an idle robot
+        continue;
+      }
+      if (multiple != 1) {
+        // base + M * (small offset): every difference, and so the canonical
+        // numerators, carry the factor M (M^2 for the scale quotients).
+        const std::int64_t ox = small(3), oy = small(3);
+        ic.points[i] = {base.x + multiple / 4 * ox, base.y + multiple / 4 * oy};
+      } else {
+        ic.points[i] = {i == 0 ? base.x : near(bits) / 2, small(1) * near(bits) / 4};
+      }
+    }
+    if (trial % 5 == 0) ic.points[1] = ic.points[0];
+    if (trial % 17 == 0) {
+      for (GaussianInteger& p : ic.points) p = ic.points[0];  // all at one point
+    }
+    const Configuration c = to_configuration(ic);
+    for (Quotient quo : {Quotient::similarity, Quotient::direct_similarity, Quotient::translation}) {
+      std::string reference;
+      const std::size_t bits_exact = encode_canonical(c, quo, reference);
+      for (const std::size_t limit : {std::size_t{128}, bits_exact, bits_exact - 1}) {
+        std::string integer;
+        const IntegerEncoding r = encode_canonical(ic, quo, limit, integer);
+        if (r == IntegerEncoding::overflow) {
+          ASSERT_TRUE(integer.empty()) << "trial " << trial;
+          ++overflow;
+          continue;
+        }
+        if (bits_exact <= limit) {
+          ASSERT_EQ(r, IntegerEncoding::within) << "trial " << trial << " quotient " << to_string(quo);
+          ASSERT_EQ(integer, reference) << "trial " << trial << " quotient " << to_string(quo);
+          ASSERT_EQ(decode_configuration(integer, n), canonical_form(c, quo).configuration) << "trial " << trial;
+          ++within;
+          if (multiple != 1 && bits >= 33 && quo != Quotient::translation) ++large_gcd;
+        } else {
+          ASSERT_EQ(r, IntegerEncoding::too_large) << "trial " << trial;
+          ASSERT_TRUE(integer.empty());
+        }
+      }
+    }
+  }
+  // The test must really have exercised the integer encoder, including the
+  // gcds of 64 bits and more, and its refusals.
+  EXPECT_GT(within, 5000u);
+  EXPECT_GT(large_gcd, 500u);
+  EXPECT_GT(overflow, 100u);
+}
+
 TEST(DecodeIntegerConfiguration, InvertsTheEncoding) {
   const Configuration c{{pt(0, 0), Point(q(1, 2), q(-3, 4))}, {pt(2, 1), pt(2, 1)}};
   std::string bytes;
@@ -186,6 +260,54 @@ TEST(DecodeIntegerConfiguration, InvertsTheEncoding) {
   bytes.clear();
   encode_configuration({{pt(0, 0), Point(Rational(mpz_class(1) << 80), q(0))}}, bytes);
   EXPECT_FALSE(decode_integer_configuration(bytes, 1, ic));  // the large form
+}
+
+TEST(StateStore, TruncateForgetsTheLastStates) {
+  // Random encodings with many collisions in a small table (so that
+  // deletion has to shift entries back), truncated at several points and
+  // compared with a store that never held the removed states.
+  std::mt19937_64 rng(11);
+  std::vector<std::string> enc;
+  for (int i = 0; i < 5000; ++i) enc.push_back(std::to_string(rng() % 100000) + "/" + std::to_string(i));
+  for (const std::size_t keep : {std::size_t{1}, std::size_t{7}, std::size_t{511}, std::size_t{512}, std::size_t{513},
+                                 std::size_t{3000}, std::size_t{5000}}) {
+    StateStore st;
+    for (const std::string& e : enc) st.insert(e);
+    st.truncate(keep);
+    ASSERT_EQ(st.size(), keep);
+    for (std::size_t i = 0; i < enc.size(); ++i) {
+      const auto id = st.find(enc[i]);
+      if (i < keep) {
+        ASSERT_TRUE(id.has_value()) << keep << " " << i;
+        EXPECT_EQ(*id, i);
+        EXPECT_EQ(st.encoding(static_cast<StateId>(i)), enc[i]);
+      } else {
+        ASSERT_FALSE(id.has_value()) << keep << " " << i;
+      }
+    }
+    // Inserting again gives the same ids as the first time.
+    for (std::size_t i = keep; i < enc.size(); ++i) EXPECT_EQ(st.insert(enc[i]).first, i);
+  }
+}
+
+TEST(StateStore, InsertGrowthPredictsTheDoublings) {
+  StateStore st;
+  std::size_t predicted = 0, happened = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const std::string e = "state " + std::to_string(i);
+    const std::size_t before = st.memory_bytes();
+    const std::size_t growth = st.insert_growth(e.size());
+    st.insert(e);
+    const bool grew = st.memory_bytes() > before;
+    predicted += growth > 0;
+    happened += grew;
+    EXPECT_EQ(growth > 0, grew) << i;
+    if (grew) {
+      EXPECT_GE(growth, st.memory_bytes() - before) << i;
+    }
+  }
+  EXPECT_EQ(predicted, happened);
+  EXPECT_GT(happened, 10u);
 }
 
 }  // namespace
