@@ -3,6 +3,8 @@
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <map>
+
 namespace ascat {
 
 namespace {
@@ -40,21 +42,35 @@ std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec) {
   std::string text;
   for (const auto& [k, v] : spec.params) {
     if (k == "outcomes") text = v;
-    else throw InputError("algorithm 'table' has no parameter '" + k + "'");
+    else throw InputError("algorithm 'table' has no parameter '" + excerpt(k) + "'");
   }
-  if (text.empty()) throw InputError("algorithm 'table' needs --outcomes \"p:x,y;...\"");
+  if (text.empty()) throw InputError("--outcomes: algorithm 'table' needs a distribution \"p:x,y;...\"");
   Distribution d;
+  // Equal destinations are merged through an index, so that a table of k
+  // outcomes costs O(k log k) comparisons (add_merged scans all outcomes).
+  std::map<Point, std::size_t> index;
   std::size_t start = 0;
   while (true) {
     const std::size_t semi = text.find(';', start);
     const std::string item = text.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
     const std::size_t colon = item.find(':');
     if (colon == std::string::npos) {
-      throw InputError("malformed outcome '" + item + "' in --outcomes (expected p:x,y)");
+      throw InputError("--outcomes: malformed outcome '" + excerpt(item) + "' (expected p:x,y)");
     }
-    const Rational p = parse_rational(item.substr(0, colon));
-    if (p <= 0) throw InputError("outcome '" + item + "' in --outcomes has a non-positive probability");
-    add_merged(d, {p, parse_point(item.substr(colon + 1)), Rational(0)});
+    // The number parsers name the text but not the option it came from; the
+    // prefix tells the user which option to fix.
+    Rational p;
+    Point dest;
+    try {
+      p = parse_rational(item.substr(0, colon));
+      dest = parse_point(item.substr(colon + 1));
+    } catch (const InputError& e) {
+      throw InputError(std::string("--outcomes: ") + e.what());
+    }
+    if (p <= 0) throw InputError("--outcomes: outcome '" + excerpt(item) + "' has a non-positive probability");
+    const auto [it, inserted] = index.emplace(dest, d.outcomes.size());
+    if (inserted) d.outcomes.push_back({p, std::move(dest), Rational(0)});
+    else d.outcomes[it->second].probability += p;  // coins are set below
     if (semi == std::string::npos) break;
     start = semi + 1;
   }
@@ -62,7 +78,7 @@ std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec) {
   // (informational, as for every algorithm).
   for (Outcome& o : d.outcomes) o.coins = Rational(coins_for_uniform(d.outcomes.size()));
   if (d.total() != 1) {
-    throw InputError("probabilities in --outcomes '" + text + "' sum to " + format_rational(d.total()) +
+    throw InputError("--outcomes: probabilities in '" + excerpt(text) + "' sum to " + excerpt(format_rational(d.total())) +
                      ", not 1");
   }
   return std::make_unique<Table>(std::move(d), text);

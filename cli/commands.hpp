@@ -9,6 +9,10 @@
 
 namespace ascat::cli {
 
+/// Exit status of a run stopped by Ctrl-C (SIGINT), after its partial
+/// report: the shell's convention, 128 + SIGINT.
+constexpr int kExitInterrupted = 130;
+
 int run_algorithms(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
 int run_search(const std::vector<std::string>& args);

@@ -1,13 +1,19 @@
 #include "cli/common_options.hpp"
 
+#include "engine/file_io.hpp"
 #include "engine/start.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
 #include <cctype>
-#include <fstream>
-#include <limits>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
 
 namespace ascat::cli {
 
@@ -37,19 +43,18 @@ Setup resolve_setup(const po::variables_map& vm) {
   AlgorithmSpec spec;
   spec.name = vm["algorithm"].as<std::string>();
   s.robots = vm["robots"].as<int>();
-  if (vm["robots"].defaulted() && vm.count("start")) {
+  if (vm.count("start")) {
     // Stacks and start files say how many robots there are; --robots then
-    // only has to agree when it is given.
-    const std::string start = vm["start"].as<std::string>();
-    if (start.rfind("stacks:", 0) == 0 || start.find(".json") != std::string::npos ||
-        start.find('/') != std::string::npos) {
-      Model any;
-      any.dimension = 2;
-      Rng unused(0);
-      s.robots = static_cast<int>(make_start(start, 0, any, unused).size());
-    }
+    // only has to agree when it is given.  The count comes without building
+    // the configuration, so that an oversized stack fails at once, blamed
+    // on --start.
+    const std::optional<int> n = start_robot_count(vm["start"].as<std::string>());
+    if (n && vm["robots"].defaulted()) s.robots = *n;
   }
-  if (s.robots < 1 || s.robots > 1000) throw InputError("--robots must be between 1 and 1000");
+  if (s.robots < 1 || s.robots > kMaxRobots) {
+    throw InputError("--robots must be between 1 and " + std::to_string(kMaxRobots) + ", not " +
+                     std::to_string(s.robots));
+  }
   spec.robots = s.robots;
   for (const char* p : {"u", "weights", "outcomes", "candidates"}) {
     if (vm.count(p)) spec.params[p] = vm[p].as<std::string>();
@@ -74,9 +79,23 @@ Setup resolve_setup(const po::variables_map& vm) {
     if (s.model.min_move < 0) throw InputError("--min-move must be >= 0, not " + t);
   }
   check_model(*s.algorithm, s.model);
-  s.expansion.max_outcomes = vm["max-outcomes"].as<std::size_t>();
-  if (s.expansion.max_outcomes < 1) throw InputError("--max-outcomes must be at least 1");
+  s.expansion.max_outcomes = static_cast<std::size_t>(unsigned_option(vm, "max-outcomes", 1, kMaxOutcomes));
   return s;
+}
+
+std::uint64_t unsigned_option(const po::variables_map& vm, const std::string& name, std::uint64_t min,
+                              std::uint64_t max) {
+  const boost::any& a = vm[name].value();
+  std::uint64_t x = 0;
+  if (const auto* p = boost::any_cast<unsigned long>(&a)) x = *p;
+  else if (const auto* q = boost::any_cast<unsigned long long>(&a)) x = *q;
+  else if (const auto* r = boost::any_cast<unsigned>(&a)) x = *r;
+  else throw std::logic_error("--" + name + " is not an unsigned option");
+  if (x < min || x > max) {
+    throw InputError("--" + name + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
+                     ", not " + std::to_string(x));
+  }
+  return x;
 }
 
 namespace {
@@ -100,6 +119,113 @@ std::string operands(const po::positional_options_description* positional) {
   return s;
 }
 
+/// The largest value of the unsigned option type behind `semantic`, or 0
+/// when the option is not of an unsigned integer type.
+std::uint64_t unsigned_max(const po::value_semantic* semantic) {
+  if (dynamic_cast<const po::typed_value<unsigned long>*>(semantic)) return std::numeric_limits<unsigned long>::max();
+  if (dynamic_cast<const po::typed_value<unsigned long long>*>(semantic)) {
+    return std::numeric_limits<unsigned long long>::max();
+  }
+  if (dynamic_cast<const po::typed_value<unsigned>*>(semantic)) return std::numeric_limits<unsigned>::max();
+  return 0;
+}
+
+/// Checks the raw text of every unsigned and floating option before Boost
+/// converts it.  Boost reads "-3" into an unsigned type by wrapping it to
+/// 2^64 - 3, and reads "nan" and "inf" as doubles; both would run with a
+/// value nobody asked for.  Every floating option is a duration in
+/// seconds, so a negative one is as meaningless.
+void check_numbers(const po::options_description& all, const po::parsed_options& parsed, const std::string& where) {
+  for (const po::option& o : parsed.options) {
+    if (o.string_key.empty()) continue;
+    const po::option_description* desc = all.find_nothrow(o.string_key, false);
+    if (desc == nullptr) continue;  // Boost reports the unknown option
+    const po::value_semantic* semantic = desc->semantic().get();
+    const std::string name = "--" + o.string_key;
+    for (const std::string& t : o.value) {
+      if (const std::uint64_t max = unsigned_max(semantic)) {
+        if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) {
+          throw InputError(name + " must be a non-negative integer, not '" + excerpt(t) + "'" + where);
+        }
+        errno = 0;
+        const unsigned long long v = std::strtoull(t.c_str(), nullptr, 10);
+        if (errno == ERANGE || v > max) {
+          throw InputError(name + " is too large: '" + excerpt(t) + "' (at most " + std::to_string(max) + ")" + where);
+        }
+      } else if (dynamic_cast<const po::typed_value<double>*>(semantic)) {
+        char* end = nullptr;
+        const double v = std::strtod(t.c_str(), &end);
+        if (t.empty() || end != t.c_str() + t.size()) continue;  // Boost reports the malformed number
+        if (!std::isfinite(v)) throw InputError(name + " must be a finite number, not '" + excerpt(t) + "'" + where);
+        if (v < 0) throw InputError(name + " must be >= 0, not '" + excerpt(t) + "'" + where);
+      }
+    }
+  }
+}
+
+/// Gives each operand the name of its position, as Boost would with a
+/// positional description, but names the first operand too many in the
+/// message: Boost's own message ("too many positional options") does not
+/// say which, and without a description Boost drops operands silently.
+void name_operands(po::parsed_options& parsed, const std::string& command,
+                   const po::positional_options_description* positional) {
+  const unsigned max = positional == nullptr ? 0 : positional->max_total_count();
+  unsigned position = 0;
+  for (po::option& o : parsed.options) {
+    if (o.position_key < 0 || !o.string_key.empty()) continue;
+    if (position >= max) {
+      const std::string token = o.original_tokens.empty() ? std::string() : o.original_tokens.front();
+      throw InputError("unexpected argument '" + excerpt(token) + "' (ascat " + command +
+                       (max == 0   ? " takes no operands"
+                        : max == 1 ? " takes one operand"
+                                   : " takes at most " + std::to_string(max) + " operands") +
+                       "; see ascat " + command + " --help)");
+    }
+    o.string_key = positional->name_for_position(position++);
+  }
+}
+
+bool is_ini_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') return false;
+  }
+  return true;
+}
+
+std::string trim(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+/// Boost's INI reader takes any line in brackets for a section, so a JSON
+/// array (a start file or a certificate given as --config by mistake) would
+/// be read as one empty section and silently change nothing.  Every line
+/// must therefore be blank, a comment, `[section]` or `key = value` with a
+/// plain option name.
+void check_ini(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string s = trim(line.substr(0, line.find('#')));
+    bool ok = s.empty();
+    if (!ok && s.front() == '[') {
+      ok = s.size() >= 2 && s.back() == ']' && is_ini_name(trim(s.substr(1, s.size() - 2)));
+    } else if (!ok) {
+      const std::size_t eq = s.find('=');
+      ok = eq != std::string::npos && is_ini_name(trim(s.substr(0, eq)));
+    }
+    for (const char c : line) ok = ok && (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\r');
+    if (!ok) {
+      throw InputError("--config file '" + path + "': line " + std::to_string(n) + " '" + excerpt(line) +
+                       "' is not 'key = value', '[section]' or a comment");
+    }
+  }
+}
+
 bool parse_command_impl(const std::string& command, const po::options_description& d,
                         const po::positional_options_description* positional,
                         const std::vector<std::string>& args, po::variables_map& vm) {
@@ -108,14 +234,31 @@ bool parse_command_impl(const std::string& command, const po::options_descriptio
   try {
     po::command_line_parser parser(args);
     parser.options(all);
-    if (positional != nullptr) parser.positional(*positional);
-    po::store(parser.run(), vm);
-    if (vm.count("config")) {
-      const std::string path = vm["config"].as<std::string>();
-      std::ifstream in(path);
-      if (!in) throw InputError("cannot read --config file '" + path + "'");
-      po::store(po::parse_config_file(in, all), vm);
+    po::parsed_options cmdline = parser.run();
+    name_operands(cmdline, command, positional);
+    check_numbers(all, cmdline, "");
+    po::store(cmdline, vm);
+  } catch (const po::error& e) {
+    throw InputError(std::string(e.what()));
+  }
+  if (vm.count("config")) {
+    const std::string path = vm["config"].as<std::string>();
+    const std::string where = " (in --config file '" + path + "')";
+    // Read whole through read_input_file(), so that a directory or a FIFO is
+    // refused (an ifstream opens a directory and reads nothing, and blocks
+    // on a FIFO without a writer), then parsed from memory.
+    const std::string text = read_input_file(path, "--config file");
+    check_ini(text, path);
+    std::istringstream in(text);
+    try {
+      const po::parsed_options file = po::parse_config_file(in, all);
+      check_numbers(all, file, where);
+      po::store(file, vm);
+    } catch (const po::error& e) {
+      throw InputError("--config file '" + path + "': " + e.what());
     }
+  }
+  try {
     po::notify(vm);
   } catch (const po::error& e) {
     throw InputError(std::string(e.what()));

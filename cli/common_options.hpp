@@ -7,6 +7,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -30,10 +32,25 @@ struct Setup {
 };
 Setup resolve_setup(const po::variables_map& vm);
 
+/// The most outcomes --max-outcomes may ask for: each one is a point with
+/// exact coordinates in every compute of the run.
+constexpr std::size_t kMaxOutcomes = 10000;
+
+/// The value of the unsigned option `name` (without its dashes), which must
+/// lie in [min, max]: throws InputError "--name must be between min and
+/// max, not v".  parse_command() has already rejected signs and values that
+/// do not fit the option's type.
+std::uint64_t unsigned_option(const po::variables_map& vm, const std::string& name, std::uint64_t min,
+                              std::uint64_t max);
+
 /// Parses `args` (command line first, then the `--config` INI file, whose
-/// values the command line overrides).  Throws InputError for unknown
-/// options and malformed values.  Returns false when --help was asked (the
-/// help text is then printed).
+/// values the command line overrides).  Throws InputError (one line, naming
+/// the option or the input) for unknown options, malformed values, an
+/// operand the command does not take, a value with a sign or out of range
+/// for an unsigned option, a floating option (a duration in seconds) that is
+/// negative, infinite or NaN, and a `--config` file that is not a regular
+/// file of INI lines (`key = value`, `[section]`, `# comment`).  Returns
+/// false when --help was asked (the help text is then printed).
 bool parse_command(const std::string& command, const po::options_description& d,
                    const std::vector<std::string>& args, po::variables_map& vm);
 

@@ -1,6 +1,7 @@
 // The `ascat` command: subcommands over Boost.Program_options.  Exit status 0
 // on success, 1 for a negative verdict where a command defines one (verify)
-// or an internal failure, 2 for bad input.
+// or an internal failure, 2 for bad input, 130 for a run stopped by Ctrl-C
+// (the shell's 128 + SIGINT; the command prints its partial report first).
 #include "cli/commands.hpp"
 
 #include "engine/model_rules.hpp"
@@ -22,6 +23,15 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
       // COMMAND TABLE
   };
   return c;
+}
+
+/// A message as one line: an error is promised to be one line of stderr,
+/// and a path or a value quoted in it may hold a newline.
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
 }
 
 void usage(std::ostream& os) {
@@ -50,10 +60,15 @@ int main(int argc, char** argv) {
   try {
     return it->second.first(args);
   } catch (const ascat::InputError& e) {
-    std::cerr << "ascat " << name << ": error: " << e.what() << "\n";
+    std::cerr << "ascat " << name << ": error: " << one_line(e.what()) << "\n";
     return 2;
+  } catch (const ascat::Interrupted&) {
+    // A computation that cannot print a partial report (one that polls the
+    // flag outside the explorer) still ends with the shell's convention.
+    std::cerr << "ascat " << name << ": interrupted\n";
+    return ascat::cli::kExitInterrupted;
   } catch (const std::exception& e) {
-    std::cerr << "ascat " << name << ": internal error: " << e.what() << "\n";
+    std::cerr << "ascat " << name << ": internal error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }

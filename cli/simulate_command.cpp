@@ -2,6 +2,7 @@
 // several seeds, and reports each run and a summary.
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "engine/file_io.hpp"
 #include "engine/simulator.hpp"
 #include "engine/start.hpp"
 #include "geometry/errors.hpp"
@@ -9,6 +10,7 @@
 
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace ascat::cli {
@@ -38,6 +40,11 @@ int run_simulate(const std::vector<std::string>& args) {
   const std::size_t runs = vm["runs"].as<std::size_t>();
   if (runs < 1) throw InputError("--runs must be at least 1");
   const std::uint64_t seed0 = vm["seed"].as<std::uint64_t>();
+  if (runs - 1 > std::numeric_limits<std::uint64_t>::max() - seed0) {
+    // The seeds seed0 .. seed0 + runs - 1 would wrap around to 0.
+    throw InputError("--runs " + std::to_string(runs) + " from --seed " + std::to_string(seed0) +
+                     " goes past the largest seed " + std::to_string(std::numeric_limits<std::uint64_t>::max()));
+  }
   SimulationOptions opt;
   opt.max_steps = vm["max-steps"].as<std::size_t>();
   opt.expansion = s.expansion;
@@ -47,6 +54,13 @@ int run_simulate(const std::vector<std::string>& args) {
     make_start(start_spec, s.robots, s.model, probe);  // validates before any output
   }
   const bool quiet = vm.count("quiet") > 0;
+  // Every output path is checked before the first run and before the
+  // report, so that a bad --trace path fails at once instead of after the
+  // work, and the outputs are written together at the end: all or none.
+  OutputFiles outputs;
+  if (vm.count("csv")) outputs.add("--csv", vm["csv"].as<std::string>());
+  if (vm.count("trace")) outputs.add("--trace", vm["trace"].as<std::string>());
+  outputs.check();
 
   std::ostringstream csv, trace;
   csv << "run,seed,scattered,steps,computes,rounds,coins\n";
@@ -94,8 +108,9 @@ int run_simulate(const std::vector<std::string>& args) {
   if (!exact) {
     std::cout << "note: the distribution is a rational approximation (inverse-square weights): not exact\n";
   }
-  if (vm.count("csv")) write_file_atomically(vm["csv"].as<std::string>(), csv.str());
-  if (vm.count("trace")) write_file_atomically(vm["trace"].as<std::string>(), trace.str());
+  if (outputs.has("--csv")) outputs.stage("--csv", csv.str());
+  if (outputs.has("--trace")) outputs.stage("--trace", trace.str());
+  outputs.commit();
   return 0;
 }
 

@@ -110,6 +110,19 @@ TEST(Table, Malformed) {
   EXPECT_THROW(make_algorithm({"table", {{"outcomes", "1:0,0"}, {"u", "circle"}}, 0}), InputError);
 }
 
+TEST(Table, EveryMessageNamesTheOption) {
+  // The CLI prints the message alone, so it must say which option to fix.
+  for (const std::string bad : {"", "1/2:0,0;1/2", "x:0,0", "1/2:0;1/2:1,0", "1/2:0,0;1/2:1,y", "0:0,0;1:1,0",
+                                "1/2:0,0"}) {
+    try {
+      table(bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("--outcomes: ", 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(Table, SumMustBeOne) {
   expect_rejected("1/2:0,0;1/3:1,0", "5/6");
   expect_rejected("1/2:0,0;1/2:1,0;1/2:2,0", "3/2");

@@ -134,6 +134,22 @@ TEST(Cli, CsvAndTraceFiles) {
   std::remove(trace.c_str());
 }
 
+TEST(Cli, OutputFilesAreDeterministic) {
+  // The same command writes the same bytes; only the temporary names are
+  // random, and none of them survives.
+  const std::string csv = temp_dir() + "det.csv", trace = temp_dir() + "det.jsonl";
+  const std::string cmd = "simulate --robots 4 --runs 5 --seed 3 --quiet --csv '" + csv + "' --trace '" + trace + "'";
+  ASSERT_EQ(ascat(cmd).status, 0);
+  const std::string c1 = slurp(csv), t1 = slurp(trace);
+  ASSERT_EQ(ascat(cmd).status, 0);
+  EXPECT_EQ(slurp(csv), c1);
+  EXPECT_EQ(slurp(trace), t1);
+  EXPECT_FALSE(c1.empty());
+  EXPECT_FALSE(t1.empty());
+  std::remove(csv.c_str());
+  std::remove(trace.c_str());
+}
+
 TEST(Cli, BadInputExitsTwoWithOneLineAndNoFile) {
   const std::string good_json = temp_dir() + "ok.json", broken = temp_dir() + "broken.json";
   write(broken, "[{\"l\": \"0,0\",");

@@ -67,6 +67,20 @@ TEST(Start, Stacks) {
   }
 }
 
+TEST(Start, OversizedStacksAreCountedBeforeBeingBuilt) {
+  // Ten stacks of 999999: counted, not built, and blamed on --start.
+  std::string big = "stacks:999999";
+  for (int i = 0; i < 9; ++i) big += ",999999";
+  expect_input_error([&] { start(big, 0); }, "has more than 1000 robots");
+  expect_input_error([&] { start_robot_count(big); }, "--start stacks:999999");
+  expect_input_error([] { start("stacks:600,401", 0); }, "has more than 1000 robots");
+  EXPECT_EQ(start("stacks:600,400", 0).size(), 1000u);
+  EXPECT_EQ(start_robot_count("stacks:2,3"), 5);
+  EXPECT_EQ(start_robot_count("together"), std::nullopt);
+  EXPECT_EQ(start_robot_count("random"), std::nullopt);
+  expect_input_error([] { start("together", 1001); }, "--robots must be between 1 and 1000");
+}
+
 TEST(Start, Random) {
   // 6 robots: grid {0..3}^2.
   const Configuration a = start("random", 6, Model{}, 42), b = start("random", 6, Model{}, 42);
@@ -110,7 +124,9 @@ TEST(Start, File) {
   const std::string broken = temp_file("broken.json", "[{");
   expect_input_error([&] { start(broken, 0); }, "not valid JSON");
   const std::string missing = ::testing::TempDir() + "ascat_start_no_such_file.json";
-  expect_input_error([&] { start(missing, 0); }, "cannot read file");
+  expect_input_error([&] { start(missing, 0); }, "--start file '" + missing + "': cannot be read");
+  // A directory is reported as one, under the option's name.
+  expect_input_error([] { start(::testing::TempDir(), 0); }, "': is a directory");
   const std::string field = temp_file("field.json", R"([{"l":"0,0"}])");
   expect_input_error([&] { start(field, 0); }, "missing field 'd'");
   for (const std::string& p : {f, plane, broken, field}) std::remove(p.c_str());

@@ -1,0 +1,326 @@
+// Golden tests of bad command lines: each runs the binary as a user would,
+// and checks exit status 2, exactly one line on stderr naming the option or
+// the input at fault, and that no output file (nor a temporary one) was left
+// behind.  Every search here stops before exploring, or is tiny.
+//
+// The binary is run with fork/exec and an argument vector (no shell), so
+// arguments need no quoting.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;  ///< exit status, or -1 when killed or hung
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void put(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) v.push_back(w);
+  return v;
+}
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+/// Limits for the child process.
+struct Limits {
+  rlim_t address_space = RLIM_INFINITY;  ///< RLIMIT_AS in bytes
+};
+
+/// A fresh directory per test: `io/` receives the outputs and must stay
+/// empty after a rejected command; the captured streams live beside it.
+class BadInput : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::path(::testing::TempDir()) / ("ascat_bad_input_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "io");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  /// A path inside the output directory.
+  std::string io(const std::string& name) const { return (root_ / "io" / name).string(); }
+  /// A path outside it (inputs).
+  std::string in(const std::string& name) const { return (root_ / name).string(); }
+
+  std::vector<std::string> io_listing() const {
+    std::vector<std::string> v;
+    for (const auto& e : fs::directory_iterator(root_ / "io")) v.push_back(e.path().filename().string());
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+  Result run(const std::vector<std::string>& args, Limits limits = {}) {
+    std::vector<std::string> argv_s{ASCAT_BINARY};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string out = in("stdout"), err = in("stderr");
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int i = ::open("/dev/null", O_RDONLY);
+      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (i < 0 || o < 0 || e < 0) ::_exit(127);
+      ::dup2(i, 0);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      if (limits.address_space != RLIM_INFINITY) {
+        const struct rlimit r{limits.address_space, limits.address_space};
+        if (::setrlimit(RLIMIT_AS, &r) != 0) ::_exit(127);
+      }
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    Result r;
+    // Not a timing test: the deadline only turns a hang (a FIFO opened
+    // without a writer) into a failure instead of a stuck suite.
+    const auto t0 = std::chrono::steady_clock::now();
+    while (true) {
+      int raw = 0;
+      const pid_t w = ::waitpid(pid, &raw, WNOHANG);
+      if (w == pid) {
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        break;
+      }
+      if (w < 0 || std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60)) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, &raw, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  Result run(const std::string& args, Limits limits = {}) { return run(words(args), limits); }
+
+  /// The promise for bad input: status 2, one stderr line containing
+  /// `needle` (the option or input at fault), nothing on stdout, and no file
+  /// in the output directory.
+  void expect_bad(const std::vector<std::string>& args, const std::string& needle, Limits limits = {}) {
+    std::string cmd;
+    for (const std::string& a : args) cmd += " " + a;
+    const Result r = run(args, limits);
+    EXPECT_EQ(r.status, 2) << "ascat" << cmd << "\nstdout: " << r.out << "\nstderr: " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << "ascat" << cmd << "\nstderr: " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "ascat" << cmd << "\nexpected '" << needle << "' in: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << "ascat" << cmd << "\nstdout: " << r.out;
+    EXPECT_TRUE(io_listing().empty()) << "ascat" << cmd << " left " << io_listing().size() << " files";
+    fs::remove_all(root_ / "io");
+    fs::create_directories(root_ / "io");
+  }
+  void expect_bad(const std::string& args, const std::string& needle, Limits limits = {}) {
+    expect_bad(words(args), needle, limits);
+  }
+
+  /// simulate with both outputs pointed at the output directory.
+  std::string simulate(const std::string& args) const {
+    return "simulate " + args + " --quiet --csv " + io("runs.csv") + " --trace " + io("trace.jsonl");
+  }
+  std::string search(const std::string& args) const {
+    return "search --algorithm alg1 --u alternating " + args + " --quiet --witness " + io("w.json");
+  }
+
+  fs::path root_;
+};
+
+// ---------------------------------------------------------------------------
+// Unsigned options: Boost reads "-3" into an unsigned type by wrapping it.
+
+TEST_F(BadInput, NegativeUnsignedOptionsAreRejected) {
+  for (const char* opt : {"--runs", "--max-steps", "--seed", "--max-outcomes"}) {
+    expect_bad(simulate(std::string(opt) + "=-3"), std::string(opt) + " must be a non-negative integer, not '-3'");
+  }
+  for (const char* opt : {"--max-states", "--max-depth", "--max-coord-bits", "--memory-limit", "--seed",
+                          "--max-outcomes"}) {
+    expect_bad(search("--robots 3 " + std::string(opt) + "=-1"), std::string(opt) + " must be a non-negative integer");
+  }
+  // The separate-word spelling is refused too (Boost takes it for an option).
+  expect_bad(simulate("--runs -3"), "-3");
+  expect_bad(simulate("--runs=+3"), "--runs must be a non-negative integer, not '+3'");
+  expect_bad(simulate("--runs=3x"), "--runs");
+}
+
+TEST_F(BadInput, HugeUnsignedOptionsAreRejected) {
+  expect_bad(simulate("--runs=99999999999999999999999"), "--runs is too large");
+  expect_bad(simulate("--max-outcomes=1000000"), "--max-outcomes must be between 1 and 10000, not 1000000");
+  expect_bad(simulate("--max-outcomes=0"), "--max-outcomes must be between 1 and");
+  // The seeds of the runs would wrap around past 2^64 - 1.
+  expect_bad(simulate("--seed=18446744073709551615 --runs=2"), "--runs 2 from --seed 18446744073709551615");
+  // MiB shifted into bytes would wrap to a tiny limit.
+  expect_bad(search("--robots 3 --memory-limit=18446744073709551615"), "--memory-limit must be between 0 and");
+  expect_bad(search("--robots 3 --max-states=99999999999"), "--max-states");
+}
+
+// ---------------------------------------------------------------------------
+// Silently accepted input.
+
+TEST_F(BadInput, StrayOperandsAreRejected) {
+  expect_bad(search("--robots 3 junk"), "unexpected argument 'junk' (ascat search takes no operands");
+  expect_bad(simulate("junk"), "unexpected argument 'junk' (ascat simulate takes no operands");
+  expect_bad("algorithms junk", "unexpected argument 'junk'");
+  const std::string w = in("w.json");
+  put(w, "{}");
+  expect_bad(std::vector<std::string>{"verify", w, "extra"}, "unexpected argument 'extra' (ascat verify takes one operand");
+}
+
+TEST_F(BadInput, ConfigMustBeARegularIniFile) {
+  const std::string dir = in("conf.d");
+  fs::create_directories(dir);
+  expect_bad(simulate("--config " + dir), "--config file '" + dir + "': is a directory");
+  // A start file given as --config: Boost reads its one bracketed line as
+  // a section and would change nothing.
+  const std::string array = in("start.json");
+  put(array, R"([{"l":"0,0","d":"0,0"},{"l":"1,0","d":"1,0"}])");
+  expect_bad(simulate("--config " + array), "--config file '" + array + "': line 1");
+  const std::string object = in("opts.json");
+  put(object, "{\n  \"robots\": 4\n}\n");
+  expect_bad(simulate("--config " + object), "is not 'key = value', '[section]' or a comment");
+  const std::string binary = in("bin.ini");
+  put(binary, "robots = 4\n\x7f" "ELF\x01\x02=\x03\n");
+  expect_bad(simulate("--config " + binary), "line 2");
+  // A FIFO without a writer: refused at once, without blocking.
+  const std::string fifo = in("fifo.ini");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_bad(simulate("--config " + fifo), "--config file '" + fifo + "': is not a regular file");
+  expect_bad(simulate("--config " + in("missing.ini")), "cannot be read: No such file or directory");
+}
+
+TEST_F(BadInput, ConfigValuesAreCheckedLikeTheCommandLine) {
+  const std::string ini = in("opts.ini");
+  put(ini, "# comment\n\nruns = -3\n");
+  expect_bad(simulate("--config " + ini), "--runs must be a non-negative integer, not '-3' (in --config file '" + ini);
+  put(ini, "robotz = 4\n");
+  expect_bad(simulate("--config " + ini), "--config file '" + ini + "': ");
+  // The positive control: comments, blank lines and spaces are INI.
+  put(ini, "# five runs\n\nruns = 5   # trailing comment\n  seed=2\n");
+  const Result r = run("simulate --quiet --config " + ini);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("seeds: 2..6\n"), std::string::npos) << r.out;
+}
+
+TEST_F(BadInput, TimeLimitMustBeAFiniteNonNegativeNumber) {
+  for (const char* v : {"nan", "inf", "-inf", "infinity", "1e999"}) {
+    expect_bad(search("--robots 3 --time-limit=" + std::string(v)), "--time-limit must be a finite number, not '" +
+                                                                        std::string(v) + "'");
+  }
+  expect_bad(search("--robots 3 --time-limit=-1"), "--time-limit must be >= 0, not '-1'");
+  expect_bad(search("--robots 3 --time-limit=soon"), "--time-limit");
+}
+
+TEST_F(BadInput, OneFileForTwoOptionsIsRejected) {
+  const std::string f = io("same.out");
+  expect_bad("simulate --quiet --csv " + f + " --trace " + f, "--csv and --trace name the same file '" + f + "'");
+  expect_bad("simulate --quiet --csv " + f + " --trace " + (root_ / "io" / "." / "same.out").string(),
+             "name the same file");
+}
+
+// ---------------------------------------------------------------------------
+// Output paths are checked before the work; all outputs or none.
+
+TEST_F(BadInput, SimulateChecksEveryOutputBeforeTheRuns) {
+  // The report would be printed and runs.csv written before the trace
+  // failed; now nothing is printed and nothing is written.
+  expect_bad("simulate --quiet --runs 3 --csv " + io("runs.csv") + " --trace /nonexistent-ascat/t.jsonl",
+             "cannot write --trace file '/nonexistent-ascat/t.jsonl': No such file or directory");
+  expect_bad("simulate --quiet --trace " + io("t.jsonl") + " --csv " + (root_ / "io").string(),
+             "cannot write --csv file '" + (root_ / "io").string() + "': is a directory");
+  const std::string fifo = in("out.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_bad("simulate --quiet --csv " + io("runs.csv") + " --trace " + fifo, "--trace file '" + fifo +
+                                                                                   "': is not a regular file");
+  // The positive control: both written, and nothing else.
+  const Result r = run("simulate --quiet --runs 3 --csv " + io("runs.csv") + " --trace " + io("t.jsonl"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(io_listing(), (std::vector<std::string>{"runs.csv", "t.jsonl"}));
+}
+
+TEST_F(BadInput, SearchChecksTheCertificatePathBeforeSearching) {
+  expect_bad("search --algorithm alg1 --u alternating --robots 3 --quiet --witness /nonexistent-ascat/w.json",
+             "cannot write --witness file '/nonexistent-ascat/w.json': No such file or directory");
+  expect_bad("search --algorithm alg1 --u alternating --robots 3 --quiet --witness " + (root_ / "io").string(),
+             "is a directory");
+  // The positive control: the same search writes its certificate.
+  const Result r = run(search("--robots 3"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("COUNTEREXAMPLE\n", 0), 0u) << r.out;
+  EXPECT_EQ(io_listing(), std::vector<std::string>{"w.json"});
+}
+
+// ---------------------------------------------------------------------------
+// Messages name the option at fault.
+
+TEST_F(BadInput, OutcomesErrorsNameTheOption) {
+  for (const char* bad : {"1/2:0,0;1/2", "x:0,0", "1/2:0;1/2:1,0", "1/2:0,0;1/2:1,y", "0:0,0;1:1,0", "1/2:0,0"}) {
+    expect_bad(std::vector<std::string>{"search", "--algorithm", "table", "--outcomes", bad, "--multiplicity",
+                                        "none", "--start", "line", "--robots", "2", "--quiet"},
+               "ascat search: error: --outcomes: ");
+  }
+}
+
+TEST_F(BadInput, OversizedStackIsBlamedOnStartBeforeAnyRobotIsBuilt) {
+  // Ten stacks of 999999 robots would take gigabytes if they were built
+  // before being counted.  Under a 1 GiB address space such a build ends in
+  // an out-of-memory failure (exit 1), not exit 2; sanitizer builds reserve
+  // more address space than that, so they run without the limit.
+  Limits limits;
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  limits.address_space = rlim_t{1} << 30;
+#endif
+  std::string stacks = "stacks:999999";
+  for (int i = 0; i < 9; ++i) stacks += ",999999";
+  for (const std::string& cmd : {simulate("--start " + stacks), simulate("--robots 5 --start " + stacks),
+                                 search("--start " + stacks)}) {
+    expect_bad(cmd, "--start " + stacks.substr(0, 20), limits);
+    const Result r = run(cmd, limits);
+    EXPECT_NE(r.err.find("more than 1000 robots"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("--robots"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(BadInput, StartFileMustBeARegularFile) {
+  const std::string dir = in("starts/");
+  fs::create_directories(dir);
+  expect_bad(simulate("--start " + dir), "--start file '" + dir + "': is a directory");
+  const std::string fifo = in("start.json");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_bad(simulate("--start " + fifo), "--start file '" + fifo + "': is not a regular file");
+  expect_bad(search("--start " + fifo), "is not a regular file");
+}
+
+}  // namespace
