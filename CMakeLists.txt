@@ -21,6 +21,32 @@ find_package(Boost 1.71 REQUIRED COMPONENTS program_options graph)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Reliability builds, each in its own build directory (Makefile targets
+# `test-sanitize` and `fuzz`; docs/reliability.md "Fuzzing and sanitizers").
+# ASCAT_SANITIZE: every target with AddressSanitizer + UndefinedBehaviorSanitizer
+# (any undefined behaviour aborts).  ASCAT_FUZZ: the same with clang++, plus
+# libFuzzer coverage instrumentation; the harnesses of tests/fuzz then link
+# libFuzzer instead of their replay driver.
+option(ASCAT_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(ASCAT_FUZZ "build the tests/fuzz harnesses with libFuzzer (clang++ only)" OFF)
+if(ASCAT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ASCAT_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++), "
+                        "not ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ASCAT_SANITIZE OR ASCAT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's documented false positives under -fsanitize=address (std::regex,
+    # std::function in the libstdc++ headers).
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+
 add_subdirectory(geometry)
 add_subdirectory(algorithms)
 add_subdirectory(schedulers)
@@ -32,6 +58,7 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+# Sanitized and fuzz builds measure nothing: no benchmarks there.
+if(benchmark_FOUND AND NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
   add_subdirectory(bench)
 endif()

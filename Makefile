@@ -4,8 +4,17 @@
 BUILD ?= build
 JOBS  ?= 2
 MAKEFLAGS += --no-print-directory
+# `make test-sanitize` and `make fuzz` (docs/reliability.md, "Fuzzing and
+# sanitizers") use build directories of their own.  Both build at -O1 -g
+# with assertions on; FUZZ_SECONDS is the libFuzzer time of each harness.
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD     ?= build-fuzz
+FUZZ_SECONDS   ?= 60
+CHECKED_FLAGS  := -DCMAKE_BUILD_TYPE=Checked -DCMAKE_CXX_FLAGS_CHECKED="-O1 -g"
+SANITIZER_ENV  := ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1 \
+                  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test bench clean test-sanitize fuzz
 
 all: build
 
@@ -23,6 +32,21 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j$(JOBS)
+
+# The whole ctest suite, every target built with ASan + UBSan (g++).
+test-sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD) $(CHECKED_FLAGS) -DBUILD_TESTING=ON -DASCAT_SANITIZE=ON >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	@cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure --no-tests=error -j$(JOBS)
+
+# The libFuzzer harnesses of tests/fuzz (clang++), FUZZ_SECONDS each, on a
+# copy of their seed corpus; findings are saved under $(FUZZ_BUILD)/fuzz-run.
+fuzz:
+	@./scripts/install-deps.sh fuzz
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ $(CHECKED_FLAGS) -DBUILD_TESTING=ON \
+	  -DASCAT_FUZZ=ON >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_harnesses
+	@UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ./tests/fuzz/run-fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	@$(BUILD)/bench/ascat_bench

@@ -64,7 +64,7 @@ public:
 
 std::unique_ptr<Algorithm> make_alg2(const AlgorithmSpec& spec) {
   if (!spec.params.empty()) {
-    throw InputError("algorithm 'alg2' has no parameter '" + spec.params.begin()->first + "'");
+    throw InputError("algorithm 'alg2' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
   }
   return std::make_unique<Alg2>();
 }

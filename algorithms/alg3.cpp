@@ -198,7 +198,7 @@ public:
 
 std::unique_ptr<Algorithm> make_alg3(const AlgorithmSpec& spec) {
   if (!spec.params.empty()) {
-    throw InputError("algorithm 'alg3' has no parameter '" + spec.params.begin()->first + "'");
+    throw InputError("algorithm 'alg3' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
   }
   return std::make_unique<Alg3>();
 }

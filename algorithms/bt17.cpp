@@ -39,7 +39,7 @@ public:
 
 std::unique_ptr<Algorithm> make_bt17(const AlgorithmSpec& spec) {
   if (!spec.params.empty()) {
-    throw InputError("algorithm 'bt17' has no parameter '" + spec.params.begin()->first + "'");
+    throw InputError("algorithm 'bt17' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
   }
   return std::make_unique<Bt17>();
 }

@@ -46,7 +46,7 @@ private:
 
 std::unique_ptr<Algorithm> make_cdpim10(const AlgorithmSpec& spec) {
   if (!spec.params.empty()) {
-    throw InputError("algorithm 'cdpim10' has no parameter '" + spec.params.begin()->first + "'");
+    throw InputError("algorithm 'cdpim10' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
   }
   if (spec.robots < 1) {
     throw InputError("algorithm 'cdpim10' knows the number of robots n: give n (robots >= 1)");

@@ -8,7 +8,18 @@ Rational Distribution::total() const {
   return s;
 }
 
+namespace detail {
+thread_local StopSignal* current_stop_signal = nullptr;
+}
+
 void add_merged(Distribution& d, const Outcome& o) {
+  // Infinite distributions are enumerated by calls of this function, up to
+  // --max-outcomes of them (which may be huge): this is where such an
+  // enumeration learns that it must stop, and where its memory is admitted.
+  poll_stop();
+  if (d.outcomes.size() == d.outcomes.capacity() && d.outcomes.size() >= 4096) {
+    admit_allocation(2 * d.outcomes.capacity() * sizeof(Outcome));
+  }
   for (Outcome& e : d.outcomes) {
     if (e.destination == o.destination) {
       const Rational p = e.probability + o.probability;

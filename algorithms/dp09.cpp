@@ -142,9 +142,9 @@ std::unique_ptr<Algorithm> make_dp09(const AlgorithmSpec& spec) {
     if (k == "candidates") {
       if (v == "basic") pairs = false;
       else if (v == "pairs") pairs = true;
-      else throw InputError("unknown --candidates '" + v + "' for 'dp09' (expected basic or pairs)");
+      else throw InputError("unknown --candidates '" + excerpt(v) + "' for 'dp09' (expected basic or pairs)");
     } else {
-      throw InputError("algorithm 'dp09' has no parameter '" + k + "'");
+      throw InputError("algorithm 'dp09' has no parameter '" + excerpt(k) + "'");
     }
   }
   return std::make_unique<Dp09>(pairs);

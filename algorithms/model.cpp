@@ -12,19 +12,19 @@ std::string to_string(Moves m) { return m == Moves::flexible ? "flexible" : "rig
 Vision parse_vision(const std::string& s) {
   if (s == "yes" || s == "true") return Vision::locations;
   if (s == "no" || s == "false") return Vision::blind;
-  throw InputError("unknown vision '" + s + "' (expected yes or no)");
+  throw InputError("unknown vision '" + excerpt(s) + "' (expected yes or no)");
 }
 
 Multiplicity parse_multiplicity(const std::string& s) {
   if (s == "none") return Multiplicity::none;
   if (s == "weak-local") return Multiplicity::weak_local;
-  throw InputError("unknown multiplicity '" + s + "' (expected none or weak-local)");
+  throw InputError("unknown multiplicity '" + excerpt(s) + "' (expected none or weak-local)");
 }
 
 Moves parse_moves(const std::string& s) {
   if (s == "rigid") return Moves::rigid;
   if (s == "flexible") return Moves::flexible;
-  throw InputError("unknown moves '" + s + "' (expected rigid or flexible)");
+  throw InputError("unknown moves '" + excerpt(s) + "' (expected rigid or flexible)");
 }
 
 std::string describe(const Model& m) {

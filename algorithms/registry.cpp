@@ -61,7 +61,7 @@ std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec) {
   }
   std::string names;
   for (const Registered& r : registry()) names += (names.empty() ? "" : ", ") + r.entry.name;
-  throw InputError("unknown algorithm '" + spec.name + "' (known: " + names + ")");
+  throw InputError("unknown algorithm '" + excerpt(spec.name) + "' (known: " + names + ")");
 }
 
 const std::vector<CatalogueEntry>& algorithm_catalogue() {

@@ -49,14 +49,14 @@ std::unique_ptr<USequence> make_u_sequence(const std::string& s) {
       try {
         v.push_back(parse_point(item));
       } catch (const InputError& e) {
-        throw InputError("in --u '" + s + "': " + e.what());
+        throw InputError("in --u '" + excerpt(s) + "': " + e.what());
       }
       if (semi == std::string::npos) break;
       start = semi + 1;
     }
     return std::make_unique<Periodic>(std::move(v), s);
   }
-  throw InputError("unknown u sequence '" + s + "' (expected circle, alternating or periodic:x,y;...)");
+  throw InputError("unknown u sequence '" + excerpt(s) + "' (expected circle, alternating or periodic:x,y;...)");
 }
 
 }  // namespace ascat

@@ -1,15 +1,70 @@
 // `ascat verify FILE`: re-checks an `ascat-witness/1` certificate from
 // scratch (engine/certificate_check.hpp; docs/certificates.md).  Prints
 // `VALID` (exit 0) or `INVALID: reason` (exit 1); a malformed or unreadable
-// file is an InputError (exit 2, in main()).
+// file is an InputError (exit 2, in main()).  Ctrl-C stops it within about
+// a second: "interrupted", exit 130.
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
 #include "engine/certificate_check.hpp"
 #include "geometry/errors.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
 #include <iostream>
+#include <memory>
 
 namespace ascat::cli {
+
+namespace {
+
+// Ctrl-C sets this flag, which the reader and the checker poll between
+// steps (json_io.hpp, CheckOptions::interrupt): they stop by throwing
+// Interrupted, and run_verify reports it.  Reading the file itself does not
+// poll (a read of hundreds of megabytes takes seconds on a loaded machine),
+// so the handler also arms a one-second alarm whose handler ends the
+// process with the same message and status if the normal path has not.
+// Both handlers use only async-signal-safe calls (atomics, signal, alarm,
+// write, _exit).  SIGINT gets its default action back, so that a second
+// Ctrl-C ends the process at once.
+std::atomic<bool> g_verify_interrupted{false};
+std::atomic<bool> g_verify_reported{false};  // "interrupted" is printed
+
+constexpr char kInterrupted[] = "ascat verify: interrupted\n";
+
+extern "C" void on_verify_alarm(int) {
+  if (!g_verify_reported.exchange(true)) {
+    const ssize_t ignored = ::write(STDERR_FILENO, kInterrupted, sizeof kInterrupted - 1);
+    (void)ignored;
+  }
+  ::_exit(130);
+}
+
+extern "C" void on_verify_sigint(int) {
+  g_verify_interrupted.store(true);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGALRM, on_verify_alarm);
+  ::alarm(1);
+}
+
+/// Installs the handler for the lifetime of the object; cancels a pending
+/// alarm when the command returns by itself.
+class SigintGuard {
+public:
+  SigintGuard() : previous_(std::signal(SIGINT, on_verify_sigint)) {}
+  ~SigintGuard() {
+    ::alarm(0);
+    std::signal(SIGINT, previous_);
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+private:
+  void (*previous_)(int);
+};
+
+}  // namespace
 
 int run_verify(const std::vector<std::string>& args) {
   po::options_description d("ascat verify");
@@ -23,12 +78,27 @@ int run_verify(const std::vector<std::string>& args) {
   if (!vm.count("file")) throw InputError("verify needs a certificate FILE (see ascat verify --help)");
 
   const std::string path = vm["file"].as<std::string>();
-  const Json doc = read_json_file(path);
+  g_verify_interrupted.store(false);
+  g_verify_reported.store(false);
+  const SigintGuard guard;
+  // The document is held by pointer so that an interrupted run can skip
+  // freeing it: releasing millions of JSON values could take longer than
+  // the check took to stop.
+  std::unique_ptr<Json> doc;
   CheckResult r;
   try {
-    r = check_certificate(doc);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
+    doc = std::make_unique<Json>(read_json_file(path, "certificate", &g_verify_interrupted));
+    CheckOptions options;
+    options.interrupt = &g_verify_interrupted;
+    try {
+      r = check_certificate(*doc, options);
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
+  } catch (const Interrupted&) {
+    (void)doc.release();  // deliberately not freed: the process ends now
+    if (!g_verify_reported.exchange(true)) std::cerr << kInterrupted << std::flush;
+    return 130;
   }
   if (!r.valid) {
     std::cout << "INVALID: " << r.reason << "\n";

@@ -96,54 +96,50 @@ struct Document {
 };
 
 const Json& field(const Json& j, const char* name, const std::string& where) {
-  if (!j.is_object()) throw InputError(where + ": expected an object");
+  if (!j.is_object()) throw InputError(where + ": expected an object, got " + describe_json(j));
   if (!j.contains(name)) throw InputError(where + ": missing field '" + name + "'");
   return j.at(name);
 }
 
 const Json& array_field(const Json& j, const char* name, const std::string& where) {
   const Json& a = field(j, name, where);
-  if (!a.is_array()) throw InputError(where + "." + name + ": expected an array");
+  if (!a.is_array()) throw InputError(where + "." + name + ": expected an array, got " + describe_json(a));
   return a;
 }
 
 std::string at(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
 
-long long integer_from_json(const Json& j, const std::string& where) {
-  if (j.is_number_unsigned()) {
-    if (j.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max())) {
-      throw InputError(where + ": integer out of range");
-    }
-    return static_cast<long long>(j.get<unsigned long long>());
-  }
-  if (j.is_number_integer()) return j.get<long long>();
-  throw InputError(where + ": expected an integer");
+/// State ids (and the references to them) are integers from 0 to 2^53 - 1:
+/// every JSON reader, including those that hold numbers as doubles, reads
+/// them exactly.
+constexpr std::int64_t kMaxStateId = (std::int64_t{1} << 53) - 1;
+
+long long state_id_from_json(const Json& j, const std::string& where) {
+  return integer_from_json(j, where, 0, kMaxStateId);
 }
 
-int robot_from_json_index(const Json& j, const std::string& where) {
-  const long long k = integer_from_json(j, where);
-  if (k < std::numeric_limits<int>::min() || k > std::numeric_limits<int>::max()) {
-    throw InputError(where + ": robot index out of range");
-  }
-  return static_cast<int>(k);
-}
-
-bool boolean_from_json(const Json& j, const std::string& where) {
-  if (!j.is_boolean()) throw InputError(where + ": expected true or false");
-  return j.get<bool>();
+/// A robot index: 0 to model.robots - 1.
+int robot_index_from_json(const Json& j, int robots, const std::string& where) {
+  return static_cast<int>(integer_from_json(j, where, 0, robots - 1));
 }
 
 Kind kind_from_json(const Json& j, const std::string& where) {
-  if (!j.is_string()) throw InputError(where + ": expected \"compute\" or \"move\"");
-  const std::string k = j.get<std::string>();
+  if (!j.is_string()) throw InputError(where + ": expected \"compute\" or \"move\", got " + describe_json(j));
+  const std::string& k = j.get_ref<const std::string&>();
   if (k == "compute") return Kind::compute;
   if (k == "move") return Kind::move;
-  throw InputError(where + ": unknown kind '" + k + "' (expected \"compute\" or \"move\")");
+  throw InputError(where + ": unknown kind '" + excerpt(k) + "' (expected \"compute\" or \"move\")");
+}
+
+/// Polls the interrupt flag: a relaxed load per call, which costs nothing
+/// next to the exact arithmetic between two calls.
+void poll(const CheckOptions& o) {
+  if (o.interrupt != nullptr && o.interrupt->load(std::memory_order_relaxed)) throw Interrupted();
 }
 
 Next next_from_json(const Json& j, const std::string& where) {
   Next n;
-  n.state = integer_from_json(field(j, "state", where), where + ".state");
+  n.state = state_id_from_json(field(j, "state", where), where + ".state");
   n.map = similarity_from_json(field(j, "map", where), where + ".map");
   return n;
 }
@@ -157,14 +153,15 @@ Configuration robots_from_json(const Json& j, int robots, const std::string& whe
   return c;
 }
 
-Action action_from_json(const Json& j, const std::string& where) {
+Action action_from_json(const Json& j, int robots, const std::string& where, const CheckOptions& opt) {
   Action a;
   a.kind = kind_from_json(field(j, "kind", where), where + ".kind");
-  a.robot = robot_from_json_index(field(j, "robot", where), where + ".robot");
+  a.robot = robot_index_from_json(field(j, "robot", where), robots, where + ".robot");
   if (a.kind == Kind::compute) {
     a.frame = frame_from_json(field(j, "frame", where), where + ".frame");
     const Json& outs = array_field(j, "outcomes", where);
     for (std::size_t i = 0; i < outs.size(); ++i) {
+      poll(opt);
       const std::string w = at(where + ".outcomes", i);
       ListedOutcome o;
       o.probability = rational_from_json(field(outs[i], "probability", w), w + ".probability");
@@ -182,10 +179,10 @@ Action action_from_json(const Json& j, const std::string& where) {
   return a;
 }
 
-PrefixStep step_from_json(const Json& j, const std::string& where) {
+PrefixStep step_from_json(const Json& j, int robots, const std::string& where) {
   PrefixStep s;
   s.kind = kind_from_json(field(j, "kind", where), where + ".kind");
-  s.robot = robot_from_json_index(field(j, "robot", where), where + ".robot");
+  s.robot = robot_index_from_json(field(j, "robot", where), robots, where + ".robot");
   if (s.kind == Kind::compute) {
     s.frame = frame_from_json(field(j, "frame", where), where + ".frame");
     const Json& o = field(j, "outcome", where);
@@ -200,23 +197,26 @@ PrefixStep step_from_json(const Json& j, const std::string& where) {
   return s;
 }
 
-Document read_document(const Json& doc) {
-  if (!doc.is_object()) throw InputError("certificate: expected a JSON object");
+/// Reads `doc` into `d` (which the caller owns, so that an interrupted read
+/// can leave it unfreed).
+void read_document(const Json& doc, const CheckOptions& opt, Document& d) {
+  if (!doc.is_object()) throw InputError("certificate: expected a JSON object, got " + describe_json(doc));
   const Json& format = field(doc, "format", "certificate");
-  if (!format.is_string() || format.get<std::string>() != kFormat) {
-    throw InputError(std::string("format: expected \"") + kFormat + "\", got " + format.dump());
+  if (!format.is_string() || format.get_ref<const std::string&>() != kFormat) {
+    throw InputError(std::string("format: expected \"") + kFormat + "\", got " + describe_json(format));
   }
-  Document d;
   d.model = model_from_json(field(doc, "model", "certificate"), d.robots, "model");
 
   const Json& alg = field(doc, "algorithm", "certificate");
   const Json& name = field(alg, "name", "algorithm");
-  if (!name.is_string()) throw InputError("algorithm.name: expected a string");
+  if (!name.is_string()) throw InputError("algorithm.name: expected a string, got " + describe_json(name));
   d.spec.name = name.get<std::string>();
   const Json& params = field(alg, "params", "algorithm");
-  if (!params.is_object()) throw InputError("algorithm.params: expected an object of strings");
+  if (!params.is_object()) {
+    throw InputError("algorithm.params: expected an object of strings, got " + describe_json(params));
+  }
   for (const auto& [k, v] : params.items()) {
-    if (!v.is_string()) throw InputError("algorithm.params." + k + ": expected a string");
+    if (!v.is_string()) throw InputError("algorithm.params." + excerpt(k) + ": expected a string, got " + describe_json(v));
     d.spec.params[k] = v.get<std::string>();
   }
   d.spec.robots = d.robots;
@@ -224,15 +224,19 @@ Document read_document(const Json& doc) {
   d.initial = robots_from_json(field(doc, "initial", "certificate"), d.robots, "initial");
 
   const Json& prefix = array_field(doc, "prefix", "certificate");
-  for (std::size_t i = 0; i < prefix.size(); ++i) d.prefix.push_back(step_from_json(prefix[i], at("prefix", i)));
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    poll(opt);
+    d.prefix.push_back(step_from_json(prefix[i], d.robots, at("prefix", i)));
+  }
 
   d.entry = next_from_json(field(doc, "entry", "certificate"), "entry");
 
   const Json& states = array_field(doc, "states", "certificate");
   for (std::size_t i = 0; i < states.size(); ++i) {
     const std::string w = at("states", i);
+    poll(opt);
     ListedState s;
-    s.id = integer_from_json(field(states[i], "id", w), w + ".id");
+    s.id = state_id_from_json(field(states[i], "id", w), w + ".id");
     s.robots = robots_from_json(field(states[i], "robots", w), d.robots, w + ".robots");
     d.states.push_back(std::move(s));
   }
@@ -241,44 +245,59 @@ Document read_document(const Json& doc) {
   for (std::size_t i = 0; i < strategy.size(); ++i) {
     const std::string w = at("strategy", i);
     StrategyEntry e;
-    e.state = integer_from_json(field(strategy[i], "state", w), w + ".state");
+    e.state = state_id_from_json(field(strategy[i], "state", w), w + ".state");
     const Json& actions = array_field(strategy[i], "actions", w);
     for (std::size_t k = 0; k < actions.size(); ++k) {
-      e.actions.push_back(action_from_json(actions[k], at(w + ".actions", k)));
+      poll(opt);
+      e.actions.push_back(action_from_json(actions[k], d.robots, at(w + ".actions", k), opt));
     }
     d.strategy.push_back(std::move(e));
   }
-  return d;
 }
 
 // ---------------------------------------------------------------------------
-// Spelling for reasons.
+// Spelling for reasons.  A reason quotes certificate values, which may have
+// thousands of digits, and whole distributions, which may have thousands of
+// outcomes: both are cut (excerpt(), and the first few outcomes), so that a
+// reason stays one readable line.
+
+std::string shown(const Rational& q) { return excerpt(format_rational(q)); }
+std::string shown(const Point& p) { return excerpt(format_point(p), 60); }
+
+constexpr std::size_t kSpelledOutcomes = 4;
+
+template <class Outcomes, class Probability, class Destination>
+std::string spell_outcomes(const Outcomes& os, Probability probability, Destination destination) {
+  std::string s = "{";
+  for (std::size_t i = 0; i < os.size() && i < kSpelledOutcomes; ++i) {
+    s += (i ? "; " : "") + shown(probability(os[i])) + ": " + shown(destination(os[i]));
+  }
+  if (os.size() > kSpelledOutcomes) s += "; \u2026 (" + std::to_string(os.size()) + " outcomes)";
+  return s;
+}
 
 std::string spell(const Distribution& d) {
-  std::string s = "{";
-  for (std::size_t i = 0; i < d.outcomes.size(); ++i) {
-    s += (i ? "; " : "") + format_rational(d.outcomes[i].probability) + ": " +
-         format_point(d.outcomes[i].destination);
-  }
-  if (sgn(d.residual) != 0) s += std::string(d.outcomes.empty() ? "" : "; ") + "residual " + format_rational(d.residual);
+  std::string s = spell_outcomes(
+      d.outcomes, [](const Outcome& o) -> const Rational& { return o.probability; },
+      [](const Outcome& o) -> const Point& { return o.destination; });
+  if (sgn(d.residual) != 0) s += std::string(d.outcomes.empty() ? "" : "; ") + "residual " + shown(d.residual);
   return s + "}";
 }
 
 std::string spell(const std::vector<ListedOutcome>& os) {
-  std::string s = "{";
-  for (std::size_t i = 0; i < os.size(); ++i) {
-    s += (i ? "; " : "") + format_rational(os[i].probability) + ": " + format_point(os[i].destination);
-  }
-  return s + "}";
+  return spell_outcomes(
+             os, [](const ListedOutcome& o) -> const Rational& { return o.probability; },
+             [](const ListedOutcome& o) -> const Point& { return o.destination; }) +
+         "}";
 }
 
-std::string spell(const Robot& r) { return "l = " + format_point(r.l) + ", d = " + format_point(r.d); }
+std::string spell(const Robot& r) { return "l = " + shown(r.l) + ", d = " + shown(r.d); }
 
 /// "3" or "3/2", plus the exact square root when it is rational.
 std::string spell_scale2(const Rational& s2) {
-  std::string s = format_rational(s2);
+  std::string s = shown(s2);
   const Rational r = sqrt_lower_bound(s2);
-  if (r * r == s2) s += " (scale factor " + format_rational(r) + ")";
+  if (r * r == s2) s += " (scale factor " + shown(r) + ")";
   return s;
 }
 
@@ -342,6 +361,7 @@ private:
     }
     if (auto e = check_configuration(d_.initial, d_.model)) fail("initial: " + *e);
     for (const ListedState& s : d_.states) {
+      poll(opt_);
       if (auto e = check_configuration(s.robots, d_.model)) fail("state " + std::to_string(s.id) + ": " + *e);
     }
   }
@@ -399,6 +419,7 @@ private:
   void check_prefix_and_entry() {
     Configuration c = d_.initial;
     for (std::size_t i = 0; i < d_.prefix.size(); ++i) {
+      poll(opt_);
       const PrefixStep& s = d_.prefix[i];
       const std::string label = "prefix step " + std::to_string(i) + " (" +
                                 (s.kind == Kind::compute ? "compute" : "move") + ", robot " +
@@ -408,7 +429,7 @@ private:
         if (auto e = check_look_compute(c, d_.model, lc)) fail(label + ": " + *e);
         if (auto e = check_destination(d_.model, s.destination)) fail(label + ": " + *e);
         if (sgn(s.probability) <= 0) {
-          fail(label + ": outcome probability " + format_rational(s.probability) + " is not positive");
+          fail(label + ": outcome probability " + shown(s.probability) + " is not positive");
         }
         check_prefix_outcome(view_of(c, d_.model, s.robot, s.frame), s, label);
         apply_look_compute(c, lc, s.destination);
@@ -456,10 +477,10 @@ private:
       fail(label + ": the algorithm's distribution is a rational approximation (simulation only), it "
                    "cannot be certified");
     }
-    const std::string dest = "destination " + format_point(s.destination);
+    const std::string dest = "destination " + shown(s.destination);
     if (other) {
-      fail(label + ": outcome probability " + format_rational(s.probability) + " differs from the algorithm's " +
-           format_rational(*other) + " for " + dest +
+      fail(label + ": outcome probability " + shown(s.probability) + " differs from the algorithm's " +
+           shown(*other) + " for " + dest +
            (truncated ? " (after " + std::to_string(rounds.back()) + " outcomes of an infinite distribution)" : ""));
     }
     if (truncated) {
@@ -480,6 +501,7 @@ private:
       const Configuration& c = st.robots;
       const std::vector<Action>& actions = entries_[si]->actions;
       for (std::size_t ai = 0; ai < actions.size(); ++ai) {
+        poll(opt_);
         const Action& a = actions[ai];
         const std::string label = "state " + std::to_string(st.id) + ", action " + std::to_string(ai) + " (" +
                                   (a.kind == Kind::compute ? "compute" : "move") + ", robot " +
@@ -489,6 +511,7 @@ private:
           computes_.insert(a.robot);
           const LookCompute lc{a.robot, a.frame};
           for (std::size_t oi = 0; oi < a.outcomes.size(); ++oi) {
+            poll(opt_);
             Configuration succ = c;
             apply_look_compute(succ, lc, a.outcomes[oi].destination);
             const std::string ol = label + ", outcome " + std::to_string(oi);
@@ -514,63 +537,129 @@ private:
     const LookCompute lc{a.robot, a.frame};
     if (auto e = check_look_compute(c, d_.model, lc)) fail(label + ": " + *e);
     if (a.outcomes.empty()) fail(label + ": lists no outcome");
+    const std::size_t n = a.outcomes.size();
     Rational sum(0);
-    for (std::size_t i = 0; i < a.outcomes.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       const ListedOutcome& o = a.outcomes[i];
       if (auto e = check_destination(d_.model, o.destination)) fail(label + ", outcome " + std::to_string(i) + ": " + *e);
       if (sgn(o.probability) <= 0) {
-        fail(label + ", outcome " + std::to_string(i) + ": probability " + format_rational(o.probability) +
+        fail(label + ", outcome " + std::to_string(i) + ": probability " + shown(o.probability) +
              " is not positive");
-      }
-      for (std::size_t j = 0; j < i; ++j) {
-        if (a.outcomes[j].destination == o.destination) {
-          fail(label + ": outcomes " + std::to_string(j) + " and " + std::to_string(i) + " have the same destination " +
-               format_point(o.destination) + " (equal destinations must be merged)");
-        }
       }
       sum += o.probability;
     }
+    // The listed outcomes sorted by destination (ties by index): equal
+    // destinations become neighbours, and matching a distribution is a
+    // lookup in a sorted list, so that a compute with n outcomes costs
+    // O(n log n) comparisons, not n^2.
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      const Point& p = a.outcomes[x].destination;
+      const Point& q = a.outcomes[y].destination;
+      return p < q || (p == q && x < y);
+    });
+    poll(opt_);
+    {
+      // Report the pair a scan in document order meets first: the smallest
+      // index that repeats an earlier destination, with that earlier one.
+      std::optional<std::pair<std::size_t, std::size_t>> dup;
+      for (std::size_t k = 1; k < n; ++k) {
+        if (a.outcomes[order[k]].destination != a.outcomes[order[k - 1]].destination) continue;
+        // k - 1 starts a group of equal destinations (in index order); only
+        // its second member can be the smallest repeat.
+        const std::pair<std::size_t, std::size_t> pair{order[k - 1], order[k]};
+        if (!dup || pair.second < dup->second) dup = pair;
+        while (k + 1 < n && a.outcomes[order[k + 1]].destination == a.outcomes[order[k]].destination) ++k;
+      }
+      if (dup) {
+        fail(label + ": outcomes " + std::to_string(dup->first) + " and " + std::to_string(dup->second) +
+             " have the same destination " + shown(a.outcomes[dup->second].destination) +
+             " (equal destinations must be merged)");
+      }
+    }
     if (sum != 1) {
-      fail(label + ": outcome probabilities sum to " + format_rational(sum) +
+      fail(label + ": outcome probabilities sum to " + shown(sum) +
            ", not 1 (the whole distribution must be listed)");
     }
+    // The listed probability of `destination`, if it is listed.
+    const auto listed_probability = [&](const Point& destination) -> const Rational* {
+      const auto it = std::lower_bound(order.begin(), order.end(), destination,
+                                       [&](std::size_t x, const Point& d) { return a.outcomes[x].destination < d; });
+      if (it == order.end() || a.outcomes[*it].destination != destination) return nullptr;
+      return &a.outcomes[*it].probability;
+    };
     const View view = view_of(c, d_.model, a.robot, a.frame);
-    // One more outcome than listed: a distribution that still has residual
-    // mass after that is infinite (or longer than the list) and can never be
-    // listed whole.
-    std::vector<Distribution> alts = alg_->alternatives(view, Expansion{a.outcomes.size() + 1});
+    // Scheduler-resolved points (dp09): the algorithm judges the listed
+    // destinations itself.
+    std::vector<Distribution> suggested;
     {
-      // Scheduler-resolved points (dp09): the algorithm judges the listed
-      // destinations itself.
       std::vector<Point> listed;
+      listed.reserve(n);
       for (const ListedOutcome& o : a.outcomes) listed.push_back(o.destination);
-      for (Distribution& d : alg_->suggested_alternatives(view, listed)) alts.push_back(std::move(d));
+      suggested = alg_->suggested_alternatives(view, listed);
+    }
+    // The algorithm is asked for one more outcome than listed: a
+    // distribution that still has residual mass then is infinite (or longer
+    // than the list) and can never be listed whole.  A long listing is
+    // matched in rounds of 64, 512, ... outcomes: an alternative leaves the
+    // race as soon as one of its outcomes is not listed with its
+    // probability, so a listing that differs early costs what it differs
+    // by, not the expansion of a long (possibly infinite) distribution.
+    const std::size_t want = n + 1;
+    std::vector<Distribution> alts;
+    std::size_t round = want <= 64 ? want : 64;
+    while (true) {
+      poll(opt_);
+      alts = alg_->alternatives(view, Expansion{round});
+      for (const Distribution& d : suggested) alts.push_back(d);
+      bool alive = false;  // some truncated alternative still agrees with the listing
+      for (const Distribution& alt : alts) {
+        if (!alt.exact) continue;
+        if (sgn(alt.residual) == 0) {
+          if (alt.outcomes.size() != n) continue;
+          // Both lists sorted by destination and compared element by
+          // element: equal exactly when the two sets of (destination,
+          // probability) pairs are equal, without relying on the algorithm's
+          // destinations being distinct (the listed ones are).
+          std::vector<std::size_t> theirs(n);
+          for (std::size_t i = 0; i < n; ++i) theirs[i] = i;
+          std::sort(theirs.begin(), theirs.end(), [&](std::size_t x, std::size_t y) {
+            return alt.outcomes[x].destination < alt.outcomes[y].destination;
+          });
+          bool same = true;
+          for (std::size_t k = 0; k < n && same; ++k) {
+            const Outcome& o = alt.outcomes[theirs[k]];
+            const ListedOutcome& l = a.outcomes[order[k]];
+            same = o.destination == l.destination && o.probability == l.probability;
+          }
+          if (same) return;
+          continue;
+        }
+        if (round >= want) continue;
+        bool agrees = true;
+        for (const Outcome& o : alt.outcomes) {
+          const Rational* p = listed_probability(o.destination);
+          if (p == nullptr || *p != o.probability) {
+            agrees = false;
+            break;
+          }
+        }
+        alive = alive || agrees;
+      }
+      if (!alive || round >= want) break;
+      round = std::min(want, round * 8);
     }
     bool all_truncated = !alts.empty();
     bool inexact = false;
     for (const Distribution& alt : alts) {
-      if (sgn(alt.residual) != 0) continue;
-      all_truncated = false;
-      if (!alt.exact) {
-        inexact = true;
-        continue;
-      }
-      if (alt.outcomes.size() != a.outcomes.size()) continue;
-      bool same = true;
-      for (const ListedOutcome& o : a.outcomes) {
-        const auto it = std::find_if(alt.outcomes.begin(), alt.outcomes.end(),
-                                     [&](const Outcome& x) { return x.destination == o.destination; });
-        if (it == alt.outcomes.end() || it->probability != o.probability) {
-          same = false;
-          break;
-        }
-      }
-      if (same) return;
+      if (sgn(alt.residual) == 0) all_truncated = false;
+      if (!alt.exact) inexact = true;
     }
     if (alts.empty()) fail(label + ": the algorithm offers no distribution for this view");
-    if (all_truncated) {
+    if (all_truncated && round >= want) {
       fail(label + ": the algorithm's distribution for this view is infinite (residual mass " +
-           format_rational(alts.front().residual) + " after " + std::to_string(a.outcomes.size() + 1) +
+           shown(alts.front().residual) + " after " + std::to_string(round) +
            " outcomes): it can never be listed whole");
     }
     if (inexact) {
@@ -621,6 +710,7 @@ private:
     std::deque<std::size_t> todo{from};
     seen[from] = true;
     while (!todo.empty()) {
+      poll(opt_);
       const std::size_t u = todo.front();
       todo.pop_front();
       for (std::size_t ei : (backwards ? in_ : out_)[u]) {
@@ -637,6 +727,7 @@ private:
   // -- point 5 ---------------------------------------------------------------
   void check_collision() {
     for (std::size_t i = 0; i < d_.states.size(); ++i) {
+      poll(opt_);
       if (has_collision(d_.states[i].robots)) {
         collision_ = i;
         return;
@@ -675,6 +766,7 @@ private:
     p.via[root] = root_via;
     std::deque<std::size_t> todo{root};
     while (!todo.empty()) {
+      poll(opt_);
       const std::size_t u = todo.front();
       todo.pop_front();
       for (std::size_t ei : out_[u]) {
@@ -700,6 +792,7 @@ private:
     prod[from] = Rational(1);
     std::deque<std::size_t> todo{from};
     while (!todo.empty() && !prod[to]) {
+      poll(opt_);
       const std::size_t u = todo.front();
       todo.pop_front();
       for (std::size_t ei : out_[u]) {
@@ -742,24 +835,25 @@ private:
     if (pe.conflict) {
       const Edge& e = edges_[*pe.conflict];
       fail("loop scale factor ≠ 1 with min_move > 0: state " + std::to_string(d_.states[e.to].id) +
-           " has scale^2 " + format_rational(*pe.sigma[e.to]) + " via " + pe.via[e.to] + " but " +
-           format_rational(*pe.sigma[e.from] * e.scale2) + " via " + e.label);
+           " has scale^2 " + shown(*pe.sigma[e.to]) + " via " + pe.via[e.to] + " but " +
+           shown(*pe.sigma[e.from] * e.scale2) + " via " + e.label);
     }
     const Rational d2 = d_.model.min_move * d_.model.min_move;
     for (const MoveRef& m : moves_) {
+      poll(opt_);
       const Robot& rb = d_.states[m.state].robots[static_cast<std::size_t>(m.action->robot)];
       if (m.action->to == rb.d) continue;
       const Rational len2 = dist2(rb.l, m.action->to);
       const Rational& sigma = *pe.sigma[m.state];
       if (len2 < d2 * sigma) {
         fail(m.label + ": robot " + std::to_string(m.action->robot) + " moves less than min_move " +
-             format_rational(d_.model.min_move) +
-             " in concrete units without reaching its destination (squared length " + format_rational(len2) +
-             " in state coordinates, state scale^2 " + format_rational(sigma) + ", so " +
-             format_rational(len2 / sigma) + " concretely, below " + format_rational(d2) + ")");
+             shown(d_.model.min_move) +
+             " in concrete units without reaching its destination (squared length " + shown(len2) +
+             " in state coordinates, state scale^2 " + shown(sigma) + ", so " +
+             shown(len2 / sigma) + " concretely, below " + shown(d2) + ")");
       }
     }
-    notes_.push_back("every move covers min_move " + format_rational(d_.model.min_move) +
+    notes_.push_back("every move covers min_move " + shown(d_.model.min_move) +
                      " in concrete units or reaches its destination");
   }
 
@@ -787,8 +881,20 @@ private:
 }  // namespace
 
 CheckResult check_certificate(const Json& doc, const CheckOptions& options) {
-  const Document d = read_document(doc);
-  return Checker(d, options).run();
+  auto d = std::make_unique<Document>();
+  std::unique_ptr<Checker> checker;
+  try {
+    read_document(doc, options, *d);
+    checker = std::make_unique<Checker>(*d, options);
+    return checker->run();
+  } catch (const Interrupted&) {
+    // Ctrl-C: the caller is about to exit.  Freeing the structures of a
+    // certificate with millions of values takes seconds, longer than the
+    // check took to stop, so they are deliberately left to the exit.
+    (void)checker.release();
+    (void)d.release();
+    throw;
+  }
 }
 
 }  // namespace ascat

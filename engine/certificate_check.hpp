@@ -8,6 +8,7 @@
 
 #include "engine/json_io.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -20,6 +21,13 @@ struct CheckOptions {
   /// outcome (WITNESS.md point 7).  The checker expands in rounds (64, 512,
   /// then this bound) and stops as soon as the outcome is found.
   std::size_t max_prefix_outcomes = 4096;
+  /// When set, the checker polls this flag (a relaxed load between two
+  /// steps of exact arithmetic, so at least several times a second on any
+  /// certificate) and throws Interrupted (geometry/errors.hpp) once it is
+  /// true.  `ascat verify` sets it from its SIGINT handler.  The memory of
+  /// an interrupted check is not freed (a caller that goes on leaks it):
+  /// freeing a large certificate takes longer than stopping.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct CheckResult {
@@ -47,8 +55,12 @@ struct CheckResult {
 /// plus the scale rule for min_move > 0.  Throws InputError naming the
 /// field for a malformed document (missing or mistyped field, bad rational
 /// or point, wrong "format", unknown algorithm or parameter, robot count
-/// different from model.robots); returns valid = false with a precise
-/// reason for a well-formed certificate that proves nothing.
+/// different from model.robots, an integer field out of its range: state
+/// ids 0 to 2^53 - 1, robot indices 0 to model.robots - 1); returns
+/// valid = false with a precise reason for a well-formed certificate that
+/// proves nothing.  Reasons quote certificate values only cut short
+/// (excerpt()).  Costs O(N log N) exact comparisons for a certificate with N
+/// listed outcomes, plus the algorithm's distributions.
 CheckResult check_certificate(const Json& doc, const CheckOptions& options = {});
 
 }  // namespace ascat

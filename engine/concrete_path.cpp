@@ -25,45 +25,66 @@ Frame concrete_frame(const Similarity& m, const Frame& fx) {
 /// (state, action index within the state, target position within the action)
 using Edge = std::tuple<StateId, std::size_t, std::size_t>;
 
-std::map<StateId, Edge> bfs_parents(const GameGraph& g, const std::function<bool(StateId)>& target,
-                                    std::optional<StateId>& hit) {
-  std::map<StateId, Edge> parent;
-  std::vector<bool> seen(g.states(), false);
-  std::deque<StateId> q{0};
-  seen[0] = true;
-  if (target(0)) { hit = 0; return parent; }
-  while (!q.empty()) {
-    const StateId u = q.front();
-    q.pop_front();
-    for (auto a = g.first_action(u); a < g.end_action(u); ++a) {
-      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
-        const StateId v = g.targets[t];
-        if (seen[v]) continue;
-        seen[v] = true;
-        parent[v] = {u, a - g.first_action(u), t - g.target_begin[a]};
-        if (target(v)) { hit = v; return parent; }
-        q.push_back(v);
+/// Breadth-first search from state 0 over every explored action and
+/// outcome, until a state satisfies `target`.  Each state reached records
+/// the global index of the target entry it was reached by (8 bytes per
+/// state, admitted through the installed StopSignal before the search; a
+/// map would take ten times as much for a large graph).
+struct Bfs {
+  std::vector<std::uint64_t> parent;  ///< per state: index into g.targets; unset for 0 and unreached states
+  std::optional<StateId> hit;
+
+  Bfs(const GameGraph& g, const std::function<bool(StateId)>& target) {
+    const std::size_t n = g.states();
+    admit_allocation(n * (sizeof(std::uint64_t) + sizeof(StateId)) + n / 8);
+    parent.assign(n, 0);
+    std::vector<bool> seen(n, false);
+    std::deque<StateId> q{0};
+    seen[0] = true;
+    if (target(0)) { hit = 0; return; }
+    while (!q.empty()) {
+      const StateId u = q.front();
+      q.pop_front();
+      for (auto a = g.first_action(u); a < g.end_action(u); ++a) {
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+          poll_stop();
+          const StateId v = g.targets[t];
+          if (seen[v]) continue;
+          seen[v] = true;
+          parent[v] = t;
+          if (target(v)) { hit = v; return; }
+          q.push_back(v);
+        }
       }
     }
   }
-  return parent;
-}
+
+  /// The edge by which `v` (reached, not 0) was reached.
+  Edge edge(const GameGraph& g, StateId v) const {
+    const std::uint64_t t = parent[v];
+    // The last range starting at or before an index is the one holding it
+    // (empty ranges start where the next one does).
+    const auto a = static_cast<std::uint64_t>(std::upper_bound(g.target_begin.begin(), g.target_begin.end(), t) -
+                                              g.target_begin.begin() - 1);
+    const auto u = static_cast<StateId>(std::upper_bound(g.action_begin.begin(), g.action_begin.end(), a) -
+                                        g.action_begin.begin() - 1);
+    return {u, a - g.first_action(u), t - g.target_begin[a]};
+  }
+};
 
 }  // namespace
 
 std::optional<StateId> nearest_state(const GameGraph& g, const std::function<bool(StateId)>& target) {
-  std::optional<StateId> hit;
-  bfs_parents(g, target, hit);
-  return hit;
+  return Bfs(g, target).hit;
 }
 
 ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configuration& start, StateId target,
                            std::optional<std::size_t> final_action) {
-  std::optional<StateId> hit;
-  const auto parent = bfs_parents(ex.graph(), [&](StateId s) { return s == target; }, hit);
-  assert(hit);
+  const GameGraph& g = ex.graph();
+  const Bfs bfs(g, [&](StateId s) { return s == target; });
+  assert(bfs.hit);
   std::vector<Edge> path;
-  for (StateId v = target; v != 0; v = std::get<0>(parent.at(v))) path.push_back(parent.at(v));
+  for (StateId v = target; v != 0; v = std::get<0>(path.back())) path.push_back(bfs.edge(g, v));
   std::reverse(path.begin(), path.end());
   if (final_action) path.emplace_back(target, *final_action, 0);
 
@@ -71,6 +92,7 @@ ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configu
   cp.configuration = start;
   cp.map = ex.start_map();
   for (const auto& [u, j, t] : path) {
+    poll_stop();
     const ExpandedAction ea = ex.expand_stored(u)[j];
     // Target positions count stored successors only; find the outcome.
     std::size_t outcome = 0;

@@ -17,7 +17,7 @@ namespace ascat {
 std::optional<StateId> nearest_state(const GameGraph& g, const std::function<bool(StateId)>& target);
 
 struct ConcretePath {
-  Json steps = Json::array();   ///< WITNESS.md prefix steps, in concrete coordinates
+  Json steps = Json::array();   ///< the certificate's prefix steps (docs/certificates.md), in concrete coordinates
   Configuration configuration;  ///< the concrete configuration reached
   Similarity map;               ///< sends `configuration` onto the listed state reached
 };

@@ -6,6 +6,7 @@
 
 #include "engine/game_graph.hpp"
 #include "engine/integer_successors.hpp"
+#include "engine/monitor.hpp"
 #include "engine/state_store.hpp"
 #include "engine/successor_generator.hpp"
 #include "geometry/canonical_form.hpp"
@@ -18,16 +19,19 @@
 
 namespace ascat {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 struct ExplorationLimits {
   std::size_t max_states = 2'000'000;
   std::size_t max_depth = std::numeric_limits<std::size_t>::max();
   std::size_t max_coord_bits = 128;  ///< successors with larger canonical coordinates are dropped
-  double time_limit = 0;             ///< seconds; 0 = none
-  std::size_t memory_limit_mb = 0;   ///< resident memory; 0 = none
+  /// Seconds; 0 = none.  Used only when ProgressOptions::monitor is not given.
+  double time_limit = 0;
+  /// Resident MiB of the process; 0 = default_memory_limit().  Used only
+  /// when ProgressOptions::monitor is not given.
+  std::size_t memory_limit_mb = 0;
 };
-
-enum class StopReason { complete, max_states, max_depth, time_limit, memory_limit, interrupted, goal };
-std::string to_string(StopReason r);
 
 /// How the search computes successors.  Both give the same graph, store
 /// and statistics (a test compares them); `integer_first` is faster.
@@ -40,7 +44,11 @@ std::string to_string(ArithmeticPath p);
 
 struct ProgressOptions {
   bool show = true;                              ///< a line on stderr about once a second
-  const std::atomic<bool>* interrupt = nullptr;  ///< set by a SIGINT handler
+  const std::atomic<bool>* interrupt = nullptr;  ///< set by a SIGINT handler (without `monitor`)
+  /// The deadline, interrupt flag and memory limit to honour, shared by
+  /// several searches and the analyses after them; without it the explorer
+  /// makes its own from ExplorationLimits and `interrupt`.
+  Monitor* monitor = nullptr;
 };
 
 /// What the explorer measured.
@@ -52,8 +60,8 @@ struct ExplorationStats {
   std::size_t dropped = 0;           ///< successors dropped by a limit
   std::size_t truncated_actions = 0; ///< computes whose distribution was cut by --max-outcomes
   std::size_t max_depth_reached = 0;
-  double seconds = 0;
-  std::size_t peak_rss_bytes = 0;
+  double seconds = 0;                ///< this search's, over all the runs that resumed it
+  std::size_t peak_rss_bytes = 0;    ///< of the process when the search ended
   std::size_t store_bytes = 0;
   StopReason stop = StopReason::complete;
   std::size_t unexplored() const { return (states - expanded) + dropped; }
@@ -75,19 +83,45 @@ public:
            ArithmeticPath path = ArithmeticPath::integer_first)
       : gen_(g), quotient_(q), limits_(l), progress_(p), path_(path) {}
 
+  using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
+  using Probe = std::function<bool(const GameGraph&)>;
+
   /// Explores from `start`.  `goal(state, action)` (optional) stops the
   /// search as soon as it holds for an expanded action (such a search uses
   /// the exact path: the goal reads successor configurations).  The start's
   /// canonical state has id 0.
-  /// `checkpoint(graph)` (optional) is called after 1024, 2048, 4096, ...
+  /// `probe(graph)` (optional) is called after 1024, 2048, 4096, ...
   /// expanded states (a geometric schedule keeps its total cost linear) with
   /// the graph so far, unexpanded states padded with empty action ranges;
   /// returning true stops the search (StopReason::goal).  An end component
   /// of that partial graph is one of the whole game: its actions' outcomes
   /// are all explored.
-  void explore(const Configuration& start,
-               const std::function<bool(const Configuration&, const ExpandedAction&)>& goal = nullptr,
-               const std::function<bool(const GameGraph&)>& checkpoint = nullptr);
+  /// Limits (time, memory, Ctrl-C) are polled everywhere below, also inside
+  /// a state's expansion and the probe; a limit reached inside a state rolls
+  /// back what that state added, so the graph only ever holds wholly
+  /// expanded states.  std::bad_alloc is treated as the memory limit.
+  void explore(const Configuration& start, const Goal& goal = nullptr, const Probe& probe = nullptr);
+
+  /// Continues the exploration that restore() loaded, with the same `goal`
+  /// and `probe` as the run that saved it: the result is the one an
+  /// uninterrupted explore() gives (store, graph and statistics, apart from
+  /// seconds and memory).  Does nothing when the saved exploration had ended.
+  void resume(const Goal& goal = nullptr, const Probe& probe = nullptr);
+
+  /// Called between two states (never inside one) when the monitor says a
+  /// checkpoint is due; typically writes save() into a checkpoint.
+  void set_checkpoint_hook(std::function<void(const Explorer&)> hook) { checkpoint_hook_ = std::move(hook); }
+
+  /// Writes the exploration's whole state (store, graph, depths, cursor,
+  /// statistics): between two states, from the hook, or after explore().
+  /// Cost: O(size), sequential.
+  void save(CheckpointWriter& out) const;
+  /// Loads what save() wrote, for the same generator, quotient, limits and
+  /// `start`; throws InputError (naming --resume) when it is inconsistent.
+  void restore(CheckpointReader& in, const Configuration& start);
+  /// True when the exploration ran to its end (explore() returned without
+  /// a time, memory or interrupt stop).
+  bool finished() const { return finished_; }
 
   /// The actions of the stored state `id`, exactly as the search listed them
   /// (same order, same deduplication), with store lookups only.
@@ -107,7 +141,16 @@ public:
 
 private:
   using IdOf = std::function<std::optional<StateId>(const std::string&)>;
+  void start_from(const Configuration& start);
+  void run(const Goal& goal, const Probe& probe);
+  void finish(StopReason stop);
   void pad_graph();
+  /// Throws LimitReached(memory_limit) when growing `v` by `extra`
+  /// elements would reallocate past the memory limit.
+  template <class V>
+  void admit_growth(const V& v, std::size_t extra);
+  /// Memory the analysis of the graph will need (kept free by the monitor).
+  std::size_t analysis_reserve() const;
   /// Appends one action with its targets to the graph and the statistics.
   void record(int robot, bool compute, bool truncated, const std::optional<StateId>* targets, std::size_t count);
   /// The search step of the integer path for the state `c`: false when a
@@ -155,10 +198,15 @@ private:
   GameGraph graph_;
   ExplorationStats stats_;
   Similarity start_map_;
+  // The breadth-first search between two states (what save() writes).
+  std::vector<std::uint32_t> depth_;  ///< per stored state
+  StateId next_ = 0;                  ///< the next state to expand
+  bool store_full_ = false;           ///< a successor was dropped by --max-states
+  std::size_t next_probe_ = 1024;     ///< expanded states at the next probe
+  double seconds_before_ = 0;         ///< of the runs before a resume
+  bool finished_ = false;
+  Monitor* monitor_ = nullptr;        ///< while exploring
+  std::function<void(const Explorer&)> checkpoint_hook_;
 };
-
-/// Resident and peak resident memory of this process, in bytes.
-std::size_t resident_bytes();
-std::size_t peak_resident_bytes();
 
 }  // namespace ascat

@@ -1,11 +1,14 @@
 #include "engine/good_end_component.hpp"
 
+#include "algorithms/distribution.hpp"
+
 namespace ascat {
 
 bool is_good_component(const GameGraph& g, const EndComponents& ec, std::size_t i) {
   bool collision = false;
   std::vector<bool> computes(g.robots, false);
   for (StateId s : ec.components[i]) {
+    poll_stop();
     collision = collision || g.collision[s];
     for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
       if (ec.action_kept[a] && g.actions[a].compute) computes[g.actions[a].robot] = true;

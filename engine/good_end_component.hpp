@@ -1,6 +1,6 @@
 #pragma once
 /// \file good_end_component.hpp
-/// The scheduler's winning test (DESIGN.md §3): it wins with positive
+/// The scheduler's winning test (docs/explorer.md): it wins with positive
 /// probability iff a reachable end component holds a state with a shared
 /// location and a Look-Compute of every robot.
 
@@ -11,7 +11,8 @@
 namespace ascat {
 
 /// True when component `i` has a collision state and a kept compute action
-/// of every robot.  Cost: O(size of the component).
+/// of every robot.  Cost: O(size of the component); polls the installed
+/// StopSignal.
 bool is_good_component(const GameGraph& g, const EndComponents& ec, std::size_t i);
 
 /// The first good component (components are ordered by their smallest

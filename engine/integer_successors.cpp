@@ -48,6 +48,7 @@ IntegerSuccessors::IntegerSuccessors(const Model& m, const Algorithm& a, Proposa
 std::uint32_t IntegerSuccessors::intern(const Rational& p) {
   // Few distinct probabilities exist (a handful per view), so a linear
   // search is the cheapest map; it runs only when a view is first met.
+  poll_stop();
   for (std::size_t i = 0; i < probabilities_.size(); ++i) {
     if (probabilities_[i] == p) return static_cast<std::uint32_t>(i);
   }
@@ -58,7 +59,10 @@ std::uint32_t IntegerSuccessors::intern(const Rational& p) {
 IntegerSuccessors::ViewData& IntegerSuccessors::view_data(int key) {
   ViewData& v = views_[static_cast<std::size_t>(key)];
   if (v.ready) return v;
-  v.ready = true;
+  // Built from scratch: a limit may stop alternatives() (an infinite
+  // distribution of 10^8 outcomes) half-way, and the view must then be
+  // built again, not taken half-built.
+  v = ViewData{};
   View view;
   view.dimension = model_.dimension;
   if (key > 0) view.others_here = key == 2;
@@ -92,6 +96,8 @@ IntegerSuccessors::ViewData& IntegerSuccessors::view_data(int key) {
   // (flipped when flip = 1).  An outcome with local destination u_j then
   // lands at p + V * rho with rho = w * u_j (direct) or w * conj(u_j).
   const std::size_t total = destinations.size();
+  // The table is (frames kinds x outcomes): quadratic in --max-outcomes.
+  admit_allocation(scales.size() * kFlips * kTurns * v.base_kinds * total * sizeof(GaussianRational));
   v.rho.resize(scales.size() * kFlips * kTurns * v.base_kinds * total);
   for (std::size_t s = 0; s < scales.size(); ++s) {
     for (int flip = 0; flip < kFlips; ++flip) {
@@ -119,10 +125,12 @@ IntegerSuccessors::ViewData& IntegerSuccessors::view_data(int key) {
             }
             v.rho[kind * total + j] = {a.get_si(), bb.get_si(), c.get_si()};
           }
+          poll_stop();
         }
       }
     }
   }
+  v.ready = true;
   return v;
 }
 
@@ -134,6 +142,7 @@ void IntegerSuccessors::points_of_interest(const IntegerConfiguration& c) {
   const std::size_t n = c.robots();
   if (proposals_.set == ProposalSet::extended) {
     for (std::size_t i = 0; i < n; ++i) {
+      poll_stop();
       for (std::size_t j = i + 1; j < n; ++j) {
         const GaussianInteger &p1 = c.points[2 * i], &q1 = c.points[2 * i + 1];
         const GaussianInteger &p2 = c.points[2 * j], &q2 = c.points[2 * j + 1];
@@ -170,6 +179,11 @@ void IntegerSuccessors::emit_compute(const IntegerConfiguration& c, int k, const
   const GaussianInteger& p = c.points[2 * static_cast<std::size_t>(k)];
   const std::size_t total = v.alt_begin.back();
   const GaussianRational* rho = v.rho.data() + kind * total;
+  // One poll per frame; a state of a thousand robots has millions.
+  poll_stop();
+  if (out.outcomes.size() + total > out.outcomes.capacity()) {
+    admit_allocation(std::max(2 * out.outcomes.capacity(), out.outcomes.size() + total) * sizeof(IntegerOutcome));
+  }
   i128 wx = 0, wy = 0;
   if (target != nullptr) {
     wx = sub(target->n.x, mul(p.x, target->e));
@@ -281,6 +295,7 @@ void IntegerSuccessors::move_actions(const IntegerConfiguration& c, int k, Integ
   stops_.clear();
   stops_.push_back({d, 1});
   for (const ScaledPoint& t : poi_) {
+    poll_stop();
     const i128 ax = sub(t.n.x, mul(l.x, t.e)), ay = sub(t.n.y, mul(l.y, t.e));  // t - l
     if (ax == 0 && ay == 0) continue;
     const i128 bx = sub(t.n.x, mul(d.x, t.e)), by = sub(t.n.y, mul(d.y, t.e));  // t - d

@@ -1,5 +1,6 @@
 #include "engine/model_rules.hpp"
 
+#include "geometry/errors.hpp"
 #include "geometry/segment.hpp"
 #include "geometry/text_io.hpp"
 
@@ -7,10 +8,16 @@
 
 namespace ascat {
 
+namespace {
+// Coordinates in messages come from user input (a certificate) and may have
+// thousands of digits: they are cut to a readable length.
+std::string shown(const Point& p) { return excerpt(format_point(p), 60); }
+}  // namespace
+
 Illegal check_frame(const Model& m, const Frame& f) {
   if (f.z.is_zero()) return std::string("frame with z = 0 (a frame must be a similarity)");
   if (m.dimension == 1 && !f.z.is_real()) {
-    return "frame z = " + format_point(f.z) + " is not real, but the model is the line";
+    return "frame z = " + shown(f.z) + " is not real, but the model is the line";
   }
   return std::nullopt;
 }
@@ -28,8 +35,8 @@ Illegal check_look_compute(const Configuration& c, const Model& m, const LookCom
   if (auto e = check_robot(c, s.robot)) return e;
   const Robot& r = c[static_cast<std::size_t>(s.robot)];
   if (!r.idle()) {
-    return "robot " + std::to_string(s.robot) + " computes while moving (l = " + format_point(r.l) +
-           ", d = " + format_point(r.d) + ")";
+    return "robot " + std::to_string(s.robot) + " computes while moving (l = " + shown(r.l) +
+           ", d = " + shown(r.d) + ")";
   }
   return check_frame(m, s.frame);
 }
@@ -38,16 +45,16 @@ Illegal check_move(const Configuration& c, const Model& m, const MoveStep& s) {
   if (auto e = check_robot(c, s.robot)) return e;
   const Robot& r = c[static_cast<std::size_t>(s.robot)];
   const std::string who = "robot " + std::to_string(s.robot);
-  if (r.idle()) return who + " moves while idle (l = d = " + format_point(r.l) + ")";
+  if (r.idle()) return who + " moves while idle (l = d = " + shown(r.l) + ")";
   if (!in_half_open_segment(s.to, r.l, r.d)) {
-    return who + " stops at " + format_point(s.to) + ", outside ]" + format_point(r.l) + ", " +
-           format_point(r.d) + "]";
+    return who + " stops at " + shown(s.to) + ", outside ]" + shown(r.l) + ", " +
+           shown(r.d) + "]";
   }
   if (s.interrupt == Interrupt::yes && !m.flexible()) {
     return who + " is interrupted, but moves are rigid";
   }
   if (sgn(m.min_move) > 0 && s.to != r.d && dist2(r.l, s.to) < m.min_move * m.min_move) {
-    return who + " moves less than min-move " + format_rational(m.min_move) +
+    return who + " moves less than min-move " + excerpt(format_rational(m.min_move)) +
            " without reaching its destination";
   }
   return std::nullopt;
@@ -81,7 +88,7 @@ Illegal check_configuration(const Configuration& c, const Model& m) {
 
 Illegal check_destination(const Model& m, const Point& local_destination) {
   if (m.dimension == 1 && !local_destination.is_real()) {
-    return "destination " + format_point(local_destination) + " is not on the line";
+    return "destination " + shown(local_destination) + " is not on the line";
   }
   return std::nullopt;
 }

@@ -13,6 +13,9 @@ Outcome sample_outcome(const Distribution& first, const std::function<Distributi
   while (true) {
     Rational cum(0);
     for (const Outcome& o : d.outcomes) {
+      // Up to 2^20 outcomes, each a rational of up to 2^20 bits: the
+      // installed StopSignal is polled here too.
+      poll_stop();
       cum += o.probability;
       if (u < cum) return o;
     }

@@ -46,20 +46,44 @@ RunResult simulate(const Configuration& start, const Model& model, const Algorit
   res.seed = rng.seed();
   Configuration c = start;
   RoundCounter rounds(c.size());
+  // The algorithm's distributions and the resampling below poll it too.
+  const StopScope scope(options.monitor != nullptr ? options.monitor : current_stop_signal());
   while (!is_apart(c) && res.steps < options.max_steps) {
-    const Step step = scheduler.next(c, model, rng);
+    if (options.monitor != nullptr) {
+      // A step is applied whole or not at all: the limit is looked at
+      // before it, and one reached inside it leaves `c` as it was.
+      try {
+        options.monitor->poll();
+      } catch (const LimitReached& e) {
+        res.stopped = e.reason();
+        break;
+      }
+    }
+    Step step;
+    Outcome o;
+    std::vector<Distribution> alts;
+    std::size_t pick = 0;
+    try {
+      step = scheduler.next(c, model, rng);
+      if (const auto* lc = std::get_if<LookCompute>(&step)) {
+        if (const auto e = check_look_compute(c, model, *lc)) throw IllegalStep("scheduler " + scheduler.name() + ": " + *e);
+        const View v = view_of(c, model, lc->robot, lc->frame);
+        alts = algorithm.alternatives(v, options.expansion);
+        pick = scheduler.choose_alternative(alts.size(), rng);
+        auto again = [&](std::size_t k) {
+          Expansion e = options.expansion;
+          e.max_outcomes = k;
+          return algorithm.alternatives(v, e)[pick];
+        };
+        o = sample_outcome(alts[pick], again, options.expansion.max_outcomes, rng);
+      }
+    } catch (const LimitReached& e) {
+      if (options.monitor == nullptr) throw;
+      res.stopped = e.reason();
+      break;
+    }
     Json rec{{"step", res.steps}, {"robot", robot_of(step)}};
     if (const auto* lc = std::get_if<LookCompute>(&step)) {
-      if (const auto e = check_look_compute(c, model, *lc)) throw IllegalStep("scheduler " + scheduler.name() + ": " + *e);
-      const View v = view_of(c, model, lc->robot, lc->frame);
-      std::vector<Distribution> alts = algorithm.alternatives(v, options.expansion);
-      const std::size_t pick = scheduler.choose_alternative(alts.size(), rng);
-      auto again = [&](std::size_t k) {
-        Expansion e = options.expansion;
-        e.max_outcomes = k;
-        return algorithm.alternatives(v, e)[pick];
-      };
-      const Outcome o = sample_outcome(alts[pick], again, options.expansion.max_outcomes, rng);
       res.exact = res.exact && alts[pick].exact;
       apply_look_compute(c, *lc, o.destination);
       res.coins += o.coins;

@@ -29,6 +29,10 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
     if (c[k].idle()) {
       std::vector<std::pair<View, std::vector<Distribution>>> cache;
       for (const Frame& f : propose_frames(c, model_, algorithm_, robot, proposals_, expansion_)) {
+        // A state of many robots has millions of frames: poll the limits
+        // per frame, and admit the doublings of the action list.
+        poll_stop();
+        if (out.size() == out.capacity()) admit_allocation(2 * out.capacity() * sizeof(GeneratedAction));
         const LookCompute lc{robot, f};
         assert(!check_look_compute(c, model_, lc));
         const View v = view_of(c, model_, robot, f);
@@ -49,8 +53,10 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
         }
         for (std::size_t i = 0; i < alts.size(); ++i) {
           GeneratedAction a{lc, i, {}, alts[i].residual};
+          if (alts[i].outcomes.size() >= 4096) admit_allocation(alts[i].outcomes.size() * sizeof(GeneratedOutcome));
           a.outcomes.reserve(alts[i].outcomes.size());
           for (const Outcome& o : alts[i].outcomes) {
+            poll_stop();
             a.outcomes.push_back({o.probability, o.destination, o.coins, after_look_compute(c[k], lc, o.destination)});
           }
           out.push_back(std::move(a));
@@ -58,6 +64,8 @@ std::vector<GeneratedAction> SuccessorGenerator::actions(const Configuration& c)
       }
     } else {
       for (const MoveStep& m : propose_moves(c, model_, robot, proposals_)) {
+        poll_stop();
+        if (out.size() == out.capacity()) admit_allocation(2 * out.capacity() * sizeof(GeneratedAction));
         assert(!check_move(c, model_, m));
         GeneratedAction a{m, 0, {}, Rational(0)};
         a.outcomes.push_back({Rational(1), m.to, Rational(0), after_move(c[k], m)});

@@ -41,6 +41,8 @@ public:
   /// Every proposed action of every robot of `c`, robots in label order,
   /// computes before moves of the same robot (only one applies: a robot is
   /// idle or moving).  Deterministic.  Every step is legal (asserted).
+  /// Polls the installed StopSignal (algorithms/distribution.hpp) per frame
+  /// and per outcome, and admits its large allocations through it.
   std::vector<GeneratedAction> actions(const Configuration& c) const;
 
   const Model& model() const { return model_; }

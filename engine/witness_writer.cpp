@@ -32,6 +32,7 @@ bool strongly_connected(const GameGraph& g, const Choice& ch) {
     for (std::size_t j : acts) {
       const auto a = g.first_action(s) + j;
       for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+        poll_stop();
         const auto it = index.find(g.targets[t]);
         if (it == index.end()) return false;
         boost::add_edge(index[s], it->second, bg);
@@ -48,6 +49,7 @@ std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndCompone
                                             const std::vector<StateId>& states, StateId target) {
   std::map<StateId, std::vector<StateId>> preds;
   for (StateId s : states) {
+    poll_stop();
     for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
       if (!ec.action_kept[a]) continue;
       for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) preds[g.targets[t]].push_back(s);
@@ -56,6 +58,7 @@ std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndCompone
   std::map<StateId, std::size_t> dist{{target, 0}};
   std::deque<StateId> q{target};
   while (!q.empty()) {
+    poll_stop();
     const StateId u = q.front();
     q.pop_front();
     for (StateId p : preds[u]) {
@@ -75,6 +78,9 @@ std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndCompone
 /// actions, so the listing is strongly connected; c reaches everything
 /// listed by construction.  At most robots + 2 actions per state.
 Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<StateId>& states) {
+  // Each distance map and the predecessor lists take about 160 bytes per
+  // state of the component; one map per target (robots + 1) is alive.
+  admit_allocation((g.robots + 2) * states.size() * 160);
   StateId c = states.front();
   for (StateId s : states) if (g.collision[s]) { c = s; break; }
   const auto dist_c = distances_to(g, ec, states, c);
@@ -88,6 +94,7 @@ Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<S
     std::optional<std::pair<std::size_t, std::uint64_t>> best;
     StateId where = c;
     for (StateId s : states) {
+      poll_stop();
       for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
         if (!ec.action_kept[a] || !g.actions[a].compute || g.actions[a].robot != k) continue;
         const std::pair<std::size_t, std::uint64_t> key{at(dist_c, s), a};
@@ -105,6 +112,7 @@ Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<S
   std::deque<StateId> work{c};
   std::set<StateId> listed{c};
   while (!work.empty()) {
+    poll_stop();
     const StateId s = work.front();
     work.pop_front();
     std::vector<std::size_t> acts = required.count(s) ? required[s] : std::vector<std::size_t>{};
@@ -158,6 +166,7 @@ Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t co
     // connected by construction.
     ch.clear();
     for (StateId s : states) {
+      poll_stop();
       for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
         if (ec.action_kept[a]) ch[s].push_back(a - g.first_action(s));
       }
@@ -174,6 +183,7 @@ Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t co
   std::map<StateId, Rational> sigma{{ch.begin()->first, Rational(1)}};
   std::vector<std::tuple<StateId, StateId, Rational>> edges;
   for (const auto& [s, acts] : ch) {
+    poll_stop();
     jstates.push_back(Json{{"id", id[s]}, {"robots", to_json(ex.state(s))}});
     const std::vector<ExpandedAction> listed = ex.expand_stored(s);
     Json jacts = Json::array();
@@ -212,6 +222,7 @@ Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t co
   // grows, whose factor is reported.
   for (bool grew = true; grew;) {
     grew = false;
+    poll_stop();
     for (const auto& [s, t, k] : edges) {
       if (sigma.count(s) && !sigma.count(t)) { sigma[t] = sigma[s] * k; grew = true; }
     }

@@ -1,6 +1,6 @@
 #pragma once
 /// \file witness_writer.hpp
-/// Writes the certificate (WITNESS.md, `ascat-witness/1`) of a good end
+/// Writes the certificate (`ascat-witness/1`, docs/certificates.md) of a good end
 /// component: a small closed, strongly connected sub-component with a shared
 /// location and a compute of every robot, and a shortest positive-
 /// probability prefix into it from the start.
@@ -27,6 +27,9 @@ struct Witness {
 
 /// Builds the certificate of good component `component`.  `stats` goes into
 /// the free-form `stats` object.  Precondition: is_good_component() holds.
+/// Polls the installed StopSignal (algorithms/distribution.hpp) and admits
+/// its large allocations through it: a limit reached throws out of it, and
+/// no certificate exists then.
 Witness make_witness(const Explorer& explorer, const EndComponents& ec, std::size_t component,
                      const Configuration& start, const Model& model, const Algorithm& algorithm,
                      const Json& stats);

@@ -29,10 +29,10 @@ Rational parse_rational(std::string_view text) {
   const std::string_view den = slash == std::string_view::npos ? std::string_view("1")
                                                                : body.substr(slash + 1);
   if (!all_digits(num) || !all_digits(den)) {
-    throw InputError("malformed rational '" + std::string(text) + "' (expected p or p/q)");
+    throw InputError("malformed rational '" + excerpt(text) + "' (expected p or p/q)");
   }
   mpz_class d(std::string(den), 10);
-  if (d == 0) throw InputError("rational '" + std::string(text) + "' has a zero denominator");
+  if (d == 0) throw InputError("rational '" + excerpt(text) + "' has a zero denominator");
   mpz_class n(std::string(num), 10);
   if (text.front() == '-') n = -n;
   Rational q(n, d);
@@ -43,12 +43,12 @@ Rational parse_rational(std::string_view text) {
 Point parse_point(std::string_view text) {
   const auto comma = text.find(',');
   if (comma == std::string_view::npos || text.find(',', comma + 1) != std::string_view::npos) {
-    throw InputError("malformed point '" + std::string(text) + "' (expected x,y)");
+    throw InputError("malformed point '" + excerpt(text) + "' (expected x,y)");
   }
   try {
     return {parse_rational(text.substr(0, comma)), parse_rational(text.substr(comma + 1))};
   } catch (const InputError&) {
-    throw InputError("malformed point '" + std::string(text) + "' (expected x,y of rationals p/q)");
+    throw InputError("malformed point '" + excerpt(text) + "' (expected x,y of rationals p/q)");
   }
 }
 

@@ -11,11 +11,12 @@
 namespace ascat {
 
 /// Parses "p", "p/q", "-p/q" (optional leading sign on p only, q > 0).
-/// Throws InputError naming `text` when it is malformed.  The result is
-/// canonicalised (reduced).
+/// Throws InputError naming `text` (cut by excerpt(), geometry/errors.hpp)
+/// when it is malformed.  The result is canonicalised (reduced).
 Rational parse_rational(std::string_view text);
 
-/// Parses "x,y" with two rationals.  Throws InputError naming `text`.
+/// Parses "x,y" with two rationals.  Throws InputError naming `text` (cut
+/// by excerpt()).
 Point parse_point(std::string_view text);
 
 /// "p/q" in lowest terms, or "p" when the denominator is 1.

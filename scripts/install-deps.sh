@@ -2,6 +2,11 @@
 # Installs the Debian packages ascat needs, only those that are missing.
 # Idempotent and quiet when everything is present; exits non-zero with a clear
 # message when a package cannot be installed.
+#
+#   scripts/install-deps.sh        the build, the tests, `make test-sanitize`
+#                                  (g++'s ASan/UBSan runtimes come with g++)
+#   scripts/install-deps.sh fuzz   the same plus clang and its libFuzzer,
+#                                  ASan and UBSan runtimes (`make fuzz`)
 set -euo pipefail
 
 packages=(
@@ -11,6 +16,15 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   nlohmann-json3-dev
 )
+for group in "$@"; do
+  case "$group" in
+    # libclang-rt-14-dev holds libclang_rt.fuzzer/asan/ubsan (only
+    # recommended by clang, so named here); libfuzzer-14-dev is the
+    # stand-alone libFuzzer.a and FuzzedDataProvider.h.
+    fuzz) packages+=(clang clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
+    *) echo "install-deps: unknown group '$group' (known: fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -247,5 +247,86 @@ TEST(Alg1, BadParameters) {
   EXPECT_THROW(make_algorithm({"alg9", {}, 0}), InputError);
 }
 
+
+/// The periodic distribution as the paper states it, merged one index at a
+/// time with add_merged(): the reference for the linear construction.
+Distribution periodic_reference(const std::vector<Point>& values) {
+  const std::size_t r = values.size();
+  const Rational denom = power_of_two(static_cast<long>(r)) - 1;
+  Distribution d;
+  for (std::size_t j = 0; j < r; ++j) {
+    const Rational p = power_of_two(static_cast<long>(r - j - 1)) / denom;
+    const Rational coins = Rational(static_cast<long>(j + 1)) + Rational(static_cast<long>(r)) / denom;
+    add_merged(d, {p, values[j], coins});
+  }
+  return d;
+}
+
+TEST(Alg1, PeriodicDistributionEqualsMergingOneIndexAtATime) {
+  // Periods 1 to 70 (past the 64 bits of a limb), values repeating in
+  // several patterns, some distinct.
+  for (std::size_t r = 1; r <= 70; r += (r < 10 ? 1 : 7)) {
+    for (int pattern = 0; pattern < 3; ++pattern) {
+      std::vector<Point> values;
+      std::string spelling = "periodic:";
+      for (std::size_t j = 0; j < r; ++j) {
+        const long v = pattern == 0 ? static_cast<long>(j % 3) : pattern == 1 ? static_cast<long>((j * j) % 7) : static_cast<long>(j);
+        values.push_back(pt(v, 1 - v));
+        spelling += (j ? ";" : "") + std::to_string(v) + "," + std::to_string(1 - v);
+      }
+      const Distribution d = alg1(spelling)->distribution(blind_view(true));
+      const Distribution ref = periodic_reference(values);
+      ASSERT_EQ(d.outcomes.size(), ref.outcomes.size()) << spelling;
+      for (std::size_t i = 0; i < d.outcomes.size(); ++i) {
+        EXPECT_EQ(d.outcomes[i].destination, ref.outcomes[i].destination) << spelling << " outcome " << i;
+        EXPECT_EQ(d.outcomes[i].probability, ref.outcomes[i].probability) << spelling << " outcome " << i;
+        EXPECT_EQ(d.outcomes[i].coins, ref.outcomes[i].coins) << spelling << " outcome " << i;
+        // Canonical (reduced) values, as every Rational must be.
+        EXPECT_EQ(gcd(d.outcomes[i].probability.get_num(), d.outcomes[i].probability.get_den()), 1);
+      }
+      EXPECT_EQ(d.total(), 1) << spelling;
+      EXPECT_EQ(d.residual, 0);
+    }
+  }
+}
+
+TEST(Alg1, LongPeriodicSequence) {
+  // 20 000 values alternating (1,0), (0,1): the distribution of
+  // `alternating`, 2/3 and 1/3.  (Merging one index at a time made this take
+  // minutes; `/usr/bin/time ascat verify` on such a certificate is in
+  // docs/reliability.md.)
+  std::string spelling = "periodic:";
+  for (int j = 0; j < 20000; ++j) spelling += (j ? ";" : "") + std::string(j % 2 ? "0,1" : "1,0");
+  const auto a = alg1(spelling);
+  const Distribution d = a->distribution(blind_view(true));
+  ASSERT_EQ(d.outcomes.size(), 2u);
+  EXPECT_EQ(d.outcomes[0].destination, pt(1, 0));
+  EXPECT_EQ(d.outcomes[0].probability, q(2, 3));
+  EXPECT_EQ(d.outcomes[1].probability, q(1, 3));
+  EXPECT_EQ(a->distribution(blind_view(true)).outcomes[1].destination, pt(0, 1));
+}
+
+TEST(Alg1, CircleExpansionLongAndExact) {
+  const Distribution d = alg1()->distribution(blind_view(true), Expansion{4096});
+  ASSERT_EQ(d.outcomes.size(), 4096u);
+  EXPECT_EQ(d.residual, power_of_two(-4096));
+  EXPECT_EQ(d.outcomes[4095].probability, power_of_two(-4096));
+  EXPECT_EQ(d.outcomes[4095].coins, 4096);
+  EXPECT_EQ(d.total() + d.residual, 1);
+}
+
+TEST(USequence, LongSpellingIsEchoedCut) {
+  std::string spelling = "periodic:";
+  for (int j = 0; j < 5000; ++j) spelling += "1,0;";
+  spelling += "x";
+  try {
+    make_u_sequence(spelling);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 200u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(20010 chars)"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ascat

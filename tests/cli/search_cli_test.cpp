@@ -368,7 +368,7 @@ TEST(SearchCli, HumanReportShape) {
              R"(\nmodel: plane, vision no, multiplicity weak-local, rigid moves, min-move 0\n)",
              R"(\nalgorithm: alg1 u=\S+\n)",
              R"(\nproposals: extended \(scales none, fractions none\), quotient: similarity\n)",
-             R"(\nlimits: max-states \d+, max-depth none, max-coord-bits 128, max-outcomes 32, time-limit none, memory-limit none\n)",
+             R"(\nlimits: max-states \d+, max-depth none, max-coord-bits 128, max-outcomes 32, time-limit none, memory-limit default \(90 % of the memory available\)\n)",
              R"(\nstates: \d+ \(expanded \d+\), actions: \d+, transitions: \d+\n)",
              R"(\nend components: \d+ \(good: \d+\)\n)",
              R"(\nseconds: \d+\.\d\d, peak memory: \d+ MiB, store: [0-9.]+ bytes/state\n)",
@@ -685,7 +685,7 @@ TEST(SearchCli, VerifyRejectsTamperedWitness) {
 }
 
 // ---------------------------------------------------------------------------
-// 15: Ctrl-C stops a long search with a partial report, exit 0.
+// 15: Ctrl-C stops a long search with a partial report, exit 130 (128 + SIGINT).
 
 TEST(SearchCli, InterruptGivesPartialReport) {
   const std::string out = tmp("int.out"), err = tmp("int.err");
@@ -699,7 +699,7 @@ TEST(SearchCli, InterruptGivesPartialReport) {
   const int status = wait_for(pid, 10);
   const double after = std::chrono::duration<double>(Clock::now() - t0).count();
   const std::string report = slurp(out);
-  EXPECT_EQ(status, 0) << report << slurp(err);
+  EXPECT_EQ(status, 130) << report << slurp(err);
   EXPECT_LT(after, 5.0);
   EXPECT_EQ(report.rfind("NO COUNTEREXAMPLE (incomplete", 0), 0u) << report;
   EXPECT_NE(report.find("interrupted"), std::string::npos) << report;

@@ -1,12 +1,23 @@
 // The certificate checker on hand-built certificates: one valid certificate
 // derived by hand (table algorithm on the line), and mutated copies, each
-// rejected for its own reason.
+// rejected for its own reason; the ranges of integer fields; and every
+// systematic mutant (tests/support/certificate_mutants.hpp) of a certificate
+// that `ascat search` wrote (tests/data/alg1-alternating-3.json).
 #include "engine/certificate_check.hpp"
 
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
+#include "tests/support/certificate_mutants.hpp"
 
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
 
 namespace ascat {
 namespace {
@@ -75,52 +86,24 @@ const char* const kValid = R"({
   "stats": {"built": "by hand"}
 })";
 
-// Certificate T (same algorithm and model): a non-reaching move in a loop
-// of scale 1.
+// Certificate T (same algorithm and model), tests/data/table-stop-halfway.json
+// (which tests/cli/verify_cli_test.cpp uses too): a non-reaching move in a
+// loop of scale 1.
 //   T0 = [0 | 0]        r0 computes, z = 2: 0 -> T0; 1 -> [0->2 | 0] = T1
 //   T1 = [0->2 | 0]     r0 moves to 1 (stops half-way): T2
 //   T2 = [1->2 | 0]     r0 moves to 2: T3
 //   T3 = [2 | 0]        r1 computes, z = 2: 0 -> T3; 1 -> [2 | 0->2] = T4
 //   T4 = [2 | 0->2]     r1 moves to 2: [2 | 2] --(w - 2)--> T0
-const char* const kStopHalfway = R"({
-  "format": "ascat-witness/1",
-  "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none",
-            "moves": "rigid", "min_move": "0"},
-  "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
-  "initial": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}],
-  "prefix": [],
-  "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
-  "states": [
-    {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 1, "robots": [{"l": "0,0", "d": "2,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 2, "robots": [{"l": "1,0", "d": "2,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 3, "robots": [{"l": "2,0", "d": "2,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 4, "robots": [{"l": "2,0", "d": "2,0"}, {"l": "0,0", "d": "2,0"}]}
-  ],
-  "strategy": [
-    {"state": 0, "actions": [
-      {"kind": "compute", "robot": 0, "frame": {"z": "2,0", "mirror": false}, "outcomes": [
-        {"probability": "1/2", "destination": "0,0",
-         "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-        {"probability": "1/2", "destination": "1,0",
-         "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
-    {"state": 1, "actions": [
-      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
-       "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
-    {"state": 2, "actions": [
-      {"kind": "move", "robot": 0, "to": "2,0", "interrupt": false,
-       "next": {"state": 3, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
-    {"state": 3, "actions": [
-      {"kind": "compute", "robot": 1, "frame": {"z": "2,0", "mirror": false}, "outcomes": [
-        {"probability": "1/2", "destination": "0,0",
-         "next": {"state": 3, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-        {"probability": "1/2", "destination": "1,0",
-         "next": {"state": 4, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
-    {"state": 4, "actions": [
-      {"kind": "move", "robot": 1, "to": "2,0", "interrupt": false,
-       "next": {"state": 0, "map": {"a": "1,0", "b": "-2,0", "mirror": false}}}]}
-  ]
-})";
+std::string data_file(const std::string& name) {
+  const std::string path = std::string(ASCAT_SOURCE_DIR) + "/tests/data/" + name;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("missing test data " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Json stop_halfway() { return Json::parse(data_file("table-stop-halfway.json")); }
 
 // Certificate Q: alg1 with u = alternating in the plane (blind, weak local,
 // rigid).  r0 at a shared location draws (1,0) w.p. 2/3 or (0,1) w.p. 1/3;
@@ -376,7 +359,7 @@ TEST(CertificateCheck, NoSharedLocationIsRejected) {
 // -- the scale rule -----------------------------------------------------------
 
 TEST(CertificateCheck, NonReachingMoveLongEnoughInConcreteUnitsIsValid) {
-  Json doc = parse(kStopHalfway);
+  Json doc = stop_halfway();
   EXPECT_TRUE(accepted(check_certificate(doc)));
   doc["model"]["min_move"] = "1";  // the half-way stop covers exactly 1
   EXPECT_TRUE(accepted(check_certificate(doc)));
@@ -385,7 +368,7 @@ TEST(CertificateCheck, NonReachingMoveLongEnoughInConcreteUnitsIsValid) {
 }
 
 TEST(CertificateCheck, NonReachingMoveTooShortInConcreteUnitsIsRejected) {
-  Json doc = parse(kStopHalfway);
+  Json doc = stop_halfway();
   doc["model"]["min_move"] = "1";
   // [0 | 0] is the image of itself under w -> 2w: concretely the half-way
   // stop then covers only 1/2 < min_move.
@@ -398,7 +381,7 @@ TEST(CertificateCheck, NonReachingMoveTooShortInConcreteUnitsIsRejected) {
 }
 
 TEST(CertificateCheck, ShrinkingLoopIsValidOnlyWithoutMinMove) {
-  Json doc = parse(kStopHalfway);
+  Json doc = stop_halfway();
   // [2 | 2] is sent onto [0 | 0] by w -> 3w - 6 as well: the loop then
   // shrinks the concrete configuration by 3 at every turn.
   action(doc, 4, 0)["next"]["map"] = Json{{"a", "3,0"}, {"b", "-6,0"}, {"mirror", false}};
@@ -411,7 +394,7 @@ TEST(CertificateCheck, ShrinkingLoopIsValidOnlyWithoutMinMove) {
 }
 
 TEST(CertificateCheck, GrowingLoopIsReportedAndRejectedWithMinMove) {
-  Json doc = parse(kStopHalfway);
+  Json doc = stop_halfway();
   action(doc, 4, 0)["next"]["map"] = Json{{"a", "1/2,0"}, {"b", "-1,0"}, {"mirror", false}};
   const CheckResult r = check_certificate(doc);
   EXPECT_TRUE(accepted(r));
@@ -540,6 +523,189 @@ TEST(CertificateCheck, PrefixStepOfAnInfiniteDistributionIsFoundFarOut) {
   absent["prefix"][0]["outcome"]["destination"] = "-1,0";  // not on the sequence at all
   absent["entry"]["map"]["a"] = "-1,0";
   EXPECT_TRUE(rejected_with(check_certificate(absent), "is not among the first 4096 outcomes"));
+}
+
+
+// -- integer fields: ranges, never truncated -------------------------------------
+
+TEST(CertificateCheck, IntegerFieldsAreRangeChecked) {
+  const struct {
+    const char* pointer;
+    Json value;
+    const char* message;
+  } cases[] = {
+      {"/model/robots", Json(std::uint64_t{4294967298}), "model.robots: 4294967298 is out of range (expected an integer from 1 to 1000)"},
+      {"/model/robots", Json(2.0), "model.robots: expected an integer from 1 to 1000, got 2.0"},
+      {"/model/robots", Json("2"), "model.robots: expected an integer from 1 to 1000, got \"2\""},
+      {"/model/robots", Json(-2), "model.robots: -2 is out of range"},
+      {"/model/robots", Json(1001), "model.robots: 1001 is out of range"},
+      {"/model/dimension", Json(std::uint64_t{4294967297}), "model.dimension: 4294967297 is out of range (expected an integer from 1 to 2)"},
+      {"/model/dimension", Json(1.0), "model.dimension: expected an integer from 1 to 2, got 1.0"},
+      {"/states/0/id", Json(-1), "states[0].id: -1 is out of range (expected an integer from 0 to 9007199254740991)"},
+      {"/states/0/id", Json(std::uint64_t{1} << 53), "states[0].id: 9007199254740992 is out of range"},
+      {"/states/0/id", Json(0.0), "states[0].id: expected an integer from 0 to 9007199254740991, got 0.0"},
+      {"/entry/state", Json(-1), "entry.state: -1 is out of range"},
+      {"/strategy/1/state", Json(true), "strategy[1].state: expected an integer from 0 to 9007199254740991, got true"},
+      {"/strategy/1/actions/0/next/state", Json(UINT64_MAX), "strategy[1].actions[0].next.state: 18446744073709551615 is out of range"},
+      {"/strategy/0/actions/0/outcomes/1/next/state", Json(nullptr), "strategy[0].actions[0].outcomes[1].next.state: expected an integer from 0 to 9007199254740991, got null"},
+      {"/strategy/0/actions/0/robot", Json(2), "strategy[0].actions[0].robot: 2 is out of range (expected an integer from 0 to 1)"},
+      {"/strategy/0/actions/0/robot", Json(-1), "strategy[0].actions[0].robot: -1 is out of range"},
+      {"/strategy/0/actions/0/robot", Json(std::uint64_t{4294967296}), "strategy[0].actions[0].robot: 4294967296 is out of range"},
+      {"/strategy/0/actions/0/robot", Json(0.5), "strategy[0].actions[0].robot: expected an integer from 0 to 1, got 0.5"},
+      {"/prefix/1/robot", Json(2), "prefix[1].robot: 2 is out of range (expected an integer from 0 to 1)"},
+  };
+  for (const auto& c : cases) {
+    Json doc = parse(kValid);
+    doc[Json::json_pointer(c.pointer)] = c.value;
+    const std::string m = input_error(doc);
+    EXPECT_NE(m.find(c.message), std::string::npos) << c.pointer << " = " << c.value.dump() << ": " << m;
+  }
+  // The largest values in range are read as they are.
+  Json doc = parse(kValid);
+  for (Json& s : doc["states"]) s["id"] = s["id"].get<std::int64_t>() + ((std::int64_t{1} << 53) - 5);
+  for (Json& e : doc["strategy"]) {
+    e["state"] = e["state"].get<std::int64_t>() + ((std::int64_t{1} << 53) - 5);
+    for (Json& a : e["actions"]) {
+      if (a.contains("next")) a["next"]["state"] = a["next"]["state"].get<std::int64_t>() + ((std::int64_t{1} << 53) - 5);
+      if (a.contains("outcomes")) {
+        for (Json& o : a["outcomes"]) o["next"]["state"] = o["next"]["state"].get<std::int64_t>() + ((std::int64_t{1} << 53) - 5);
+      }
+    }
+  }
+  doc["entry"]["state"] = (std::int64_t{1} << 53) - 5;
+  EXPECT_TRUE(accepted(check_certificate(doc)));
+}
+
+TEST(CertificateCheck, LongValuesAreCutInReasonsAndMessages) {
+  const std::string digits(100000, '3');
+  Json doc = parse(kValid);
+  action(doc, 1, 0)["to"] = digits + ",0";  // outside the segment
+  const CheckResult r = check_certificate(doc);
+  EXPECT_TRUE(rejected_with(r, "state 1, action 0 (move, robot 0): robot 0 stops at 3333"));
+  EXPECT_LT(r.reason.size(), 300u) << r.reason;
+  EXPECT_NE(r.reason.find("(100002 chars)"), std::string::npos) << r.reason;
+
+  Json bad = parse(kValid);
+  action(bad, 1, 0)["to"] = digits + ";0";
+  const std::string m = input_error(bad);
+  EXPECT_NE(m.find("strategy[1].actions[0].to: malformed point '3333"), std::string::npos) << m.substr(0, 200);
+  EXPECT_LT(m.size(), 200u) << m.substr(0, 300);
+
+  // A long listing is spelled by its first outcomes only.
+  Json many = parse(kValid);
+  Json outs = Json::array();
+  for (int i = 0; i < 1000; ++i) {
+    outs.push_back(Json{{"probability", "1/1000"},
+                        {"destination", std::to_string(i) + ",0"},
+                        {"next", action(many, 0, 0)["outcomes"][0]["next"]}});
+  }
+  action(many, 0, 0)["outcomes"] = outs;
+  const CheckResult rm = check_certificate(many);
+  EXPECT_TRUE(rejected_with(rm, "outcomes differ from the algorithm's distribution"));
+  EXPECT_TRUE(rejected_with(rm, "(1000 outcomes)"));
+  EXPECT_LT(rm.reason.size(), 500u) << rm.reason;
+}
+
+TEST(CertificateCheck, InterruptFlagStopsTheCheck) {
+  std::atomic<bool> flag{true};
+  CheckOptions o;
+  o.interrupt = &flag;
+  EXPECT_THROW(check_certificate(parse(kValid), o), Interrupted);
+  flag = false;
+  EXPECT_TRUE(accepted(check_certificate(parse(kValid), o)));
+}
+
+// -- systematic mutants -----------------------------------------------------------
+
+enum class Verdict { valid, invalid, bad_input };
+
+struct Judged {
+  Verdict verdict;
+  std::string message;  // the reason or the InputError
+};
+
+Judged judge(const std::string& text) {
+  try {
+    const Json doc = parse_json(text, "certificate 'mutant.json'");
+    const CheckResult r = check_certificate(doc);
+    return {r.valid ? Verdict::valid : Verdict::invalid, r.reason};
+  } catch (const InputError& e) {
+    return {Verdict::bad_input, e.what()};
+  }
+}
+
+bool one_line(const std::string& m) {
+  for (char c : m) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) return false;
+  }
+  return true;
+}
+
+TEST(CertificateMutants, SearchCertificateIsValidAsWritten) {
+  const std::string text = data_file("alg1-alternating-3.json");
+  const Judged j = judge(text);
+  EXPECT_EQ(j.verdict, Verdict::valid) << j.message;
+}
+
+// Mutants that change the meaning and are still true certificates: the
+// checker must accept them.  Each is a fact about its fixture.
+const std::set<std::pair<std::string, std::string>>& true_variants() {
+  static const std::set<std::pair<std::string, std::string>> v = {
+      // alg1 and the table algorithm are blind: robots that also see run the
+      // same game, since their algorithm ignores what they see.
+      {"alg1-alternating-3.json", "/model/vision: flipped"},
+      {"table-stop-halfway.json", "/model/vision: flipped"},
+      // Every coordinate is real: the same run exists in the plane, where
+      // the table algorithm draws the same outcomes.
+      {"table-stop-halfway.json", "/model/dimension: +1"},
+      // min_move 0 -> 1: every move reaches its destination except the
+      // half-way stop T1 -> T2, which covers exactly 1 (entry scale 1).
+      {"table-stop-halfway.json", "/model/min_move: digit 0 +1"},
+  };
+  return v;
+}
+
+TEST(CertificateMutants, EveryMutantIsRejectedOrEquivalent) {
+  for (const char* file : {"alg1-alternating-3.json", "table-stop-halfway.json"}) {
+    const std::string text = data_file(file);
+    const Json original = Json::parse(text);
+    const std::vector<test::Mutant> mutants = test::certificate_mutants(text);
+    std::size_t counts[3] = {0, 0, 0};
+    std::set<std::pair<std::string, std::string>> variants_seen;
+    for (const test::Mutant& m : mutants) {
+      const Judged j = judge(m.text);
+      ++counts[static_cast<int>(j.verdict)];
+      // ASCAT_MUTANT_LOG=1 lists every mutant with its verdict.
+      if (std::getenv("ASCAT_MUTANT_LOG") != nullptr) {
+        std::cout << file << "\t" << "VIB"[static_cast<int>(j.verdict)] << "\t" << m.name << "\t"
+                  << j.message.substr(0, 160) << "\n";
+      }
+      EXPECT_TRUE(one_line(j.message)) << file << ", " << m.name << ": " << j.message.substr(0, 300);
+      EXPECT_LE(j.message.size(), 600u) << file << ", " << m.name << ": " << j.message.substr(0, 300);
+      const bool variant = true_variants().count({file, m.name}) > 0;
+      if (variant) variants_seen.insert({file, m.name});
+      if (m.equivalent || variant) {
+        EXPECT_EQ(j.verdict, Verdict::valid) << file << ", " << m.name << " is a true certificate: " << j.message;
+      }
+      if (j.verdict != Verdict::valid || variant) continue;
+      // Accepted: the mutant must say the same as the original.
+      EXPECT_TRUE(test::equivalent_certificates(original, Json::parse(m.text), m.pointer))
+          << file << ", " << m.name << " is accepted but changes the certificate";
+    }
+    for (const auto& v : true_variants()) {
+      if (v.first == file) {
+        EXPECT_TRUE(variants_seen.count(v)) << "no mutant " << v.second;
+      }
+    }
+    // The mutants reach every verdict, in numbers (so that a broken
+    // generator cannot pass silently).
+    EXPECT_GT(mutants.size(), 500u) << file;
+    EXPECT_GT(counts[static_cast<int>(Verdict::bad_input)], 300u) << file;
+    EXPECT_GT(counts[static_cast<int>(Verdict::invalid)], 50u) << file;
+    EXPECT_GT(counts[static_cast<int>(Verdict::valid)], 20u) << file;
+    std::cout << file << ": " << mutants.size() << " mutants: " << counts[0] << " valid (equivalent), " << counts[1]
+              << " invalid, " << counts[2] << " bad input\n";
+  }
 }
 
 }  // namespace

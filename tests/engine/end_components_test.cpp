@@ -1,7 +1,14 @@
 // Maximal end components on hand-built game graphs.
 #include "engine/end_components.hpp"
 
+#include "engine/monitor.hpp"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/strong_components.hpp>
 #include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
 
 namespace ascat {
 namespace {
@@ -122,6 +129,140 @@ TEST(EndComponents, ComponentsOrderedBySmallestState) {
   b.state({{2}}).state({{1}}).state({{0}});  // {0,2} and {1}
   const EndComponents ec = end_components(b.g);
   EXPECT_EQ(ec.components, (Components{{0, 2}, {1}}));
+}
+
+/// The fixpoint with Boost.Graph's strong_components, as the analysis was
+/// first written: the reference the Tarjan search is compared with.
+EndComponents reference(const GameGraph& g) {
+  const std::size_t n = g.states();
+  EndComponents ec;
+  ec.action_kept.assign(g.actions.size(), false);
+  for (std::size_t a = 0; a < g.actions.size(); ++a) ec.action_kept[a] = !g.actions[a].escape;
+  std::vector<bool> alive(n, false);
+  for (StateId s = 0; s < n; ++s) alive[s] = g.explored[s];
+  std::vector<int> comp(n, -1);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (StateId s = 0; s < n; ++s) {
+      if (!alive[s]) continue;
+      bool any = false;
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) any = any || ec.action_kept[a];
+      if (!any) alive[s] = false;
+    }
+    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    Graph bg(n);
+    for (StateId s = 0; s < n; ++s) {
+      if (!alive[s]) continue;
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (!ec.action_kept[a]) continue;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+          if (alive[g.targets[t]]) boost::add_edge(s, g.targets[t], bg);
+        }
+      }
+    }
+    boost::strong_components(bg, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, bg)));
+    for (StateId s = 0; s < n; ++s) {
+      if (!alive[s]) continue;
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (!ec.action_kept[a]) continue;
+        bool inside = true;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1] && inside; ++t) {
+          inside = alive[g.targets[t]] && comp[g.targets[t]] == comp[s];
+        }
+        if (!inside) {
+          ec.action_kept[a] = false;
+          changed = true;
+        }
+      }
+    }
+    for (StateId s = 0; s < n; ++s) {
+      if (alive[s]) continue;
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (ec.action_kept[a]) { ec.action_kept[a] = false; changed = true; }
+      }
+    }
+  }
+  std::vector<int> index(n, -1);
+  for (StateId s = 0; s < n; ++s) {
+    if (!alive[s]) continue;
+    int& i = index[static_cast<std::size_t>(comp[s])];
+    if (i < 0) {
+      i = static_cast<int>(ec.components.size());
+      ec.components.emplace_back();
+    }
+    ec.components[static_cast<std::size_t>(i)].push_back(s);
+  }
+  return ec;
+}
+
+TEST(EndComponents, SameAsBoostOnRandomGraphs) {
+  std::mt19937_64 rng(7);
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 1 + rng() % 60;
+    Builder b;
+    for (std::size_t s = 0; s < n; ++s) {
+      if (rng() % 10 == 0) {
+        b.unexplored();
+        continue;
+      }
+      std::vector<std::vector<StateId>> actions(rng() % 4);
+      std::vector<bool> escapes;
+      for (auto& targets : actions) {
+        const std::size_t k = 1 + rng() % 3;
+        // Mostly nearby states, so that there are cycles to find.
+        for (std::size_t i = 0; i < k; ++i) targets.push_back(static_cast<StateId>((s + n + rng() % 7 - 3) % n));
+        escapes.push_back(rng() % 12 == 0);
+      }
+      b.state(actions, true, escapes);
+    }
+    const EndComponents ours = end_components(b.g), theirs = reference(b.g);
+    ASSERT_EQ(ours.components, theirs.components) << "round " << round;
+    ASSERT_EQ(ours.action_kept, theirs.action_kept) << "round " << round;
+  }
+}
+
+TEST(EndComponents, ALongPathNeedsNoRecursion) {
+  // A cycle through 200 000 states: the search is iterative.
+  Builder b;
+  const StateId n = 200000;
+  for (StateId s = 0; s < n; ++s) b.state({{(s + 1) % n}});
+  const EndComponents ec = end_components(b.g);
+  ASSERT_EQ(ec.components.size(), 1u);
+  EXPECT_EQ(ec.components[0].size(), n);
+}
+
+TEST(EndComponents, ALimitStopsTheAnalysis) {
+  Builder b;
+  for (StateId s = 0; s < 1000; ++s) b.state({{(s + 1) % 1000}});
+  {
+    // A deadline already passed: the first poll throws.
+    MonitorOptions mo;
+    mo.time_limit = 1e-9;
+    Monitor m(mo);
+    while (!m.raised.load()) std::this_thread::yield();  // the watchdog's first look
+    const StopScope scope(&m);
+    try {
+      end_components(b.g);
+      ADD_FAILURE() << "not stopped";
+    } catch (const LimitReached& e) {
+      EXPECT_EQ(e.reason(), StopReason::time_limit);
+    }
+  }
+  {
+    // Less memory than the process already holds: the first admission throws.
+    MonitorOptions mo;
+    mo.memory_limit_bytes = 1;
+    Monitor m(mo);
+    const StopScope scope(&m);
+    try {
+      end_components(b.g);
+      ADD_FAILURE() << "not stopped";
+    } catch (const LimitReached& e) {
+      EXPECT_EQ(e.reason(), StopReason::memory_limit);
+    }
+  }
+  // Without a monitor nothing stops it.
+  EXPECT_EQ(end_components(b.g).components.size(), 1u);
 }
 
 }  // namespace

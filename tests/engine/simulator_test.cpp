@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <vector>
 #include "tests/support/exact_values.hpp"
 
@@ -214,6 +215,48 @@ TEST(Simulator, InexactDistributionIsReported) {
   const RunResult r = simulate(Configuration(3, idle(0, 0)), Model{}, *a, *s, rng, {});
   EXPECT_TRUE(r.scattered);
   EXPECT_FALSE(r.exact);
+}
+
+TEST(Simulator, AMonitorStopsAHugeEnumeration) {
+  // --max-outcomes 10^8 of the circle: listing the first distribution alone
+  // would take days.  The monitor's deadline stops the run inside it, with
+  // the figures of the steps completed before (none).
+  const auto a = make_algorithm({"alg1", {}, 0});
+  SimulationOptions o;
+  o.expansion.max_outcomes = 100000000;
+  MonitorOptions mo;
+  mo.time_limit = 0.3;
+  Monitor monitor(mo);
+  o.monitor = &monitor;
+  Rng rng(1);
+  Scripted s({lc(0)});
+  const RunResult r = simulate({idle(0, 0), idle(0, 0)}, a->requirements().defaults, *a, s, rng, o);
+  ASSERT_TRUE(r.stopped.has_value());
+  EXPECT_EQ(*r.stopped, StopReason::time_limit);
+  EXPECT_EQ(r.steps, 0u);
+  EXPECT_FALSE(r.scattered);
+  EXPECT_EQ(r.final_configuration, (Configuration{idle(0, 0), idle(0, 0)}));
+}
+
+TEST(Simulator, AMonitorStopsBetweenSteps) {
+  const auto a = make_algorithm({"alg1", {}, 0});
+  SimulationOptions o;
+  std::atomic<bool> flag{true};  // Ctrl-C before the first step
+  MonitorOptions mo;
+  mo.interrupt = &flag;
+  Monitor monitor(mo);
+  o.monitor = &monitor;
+  Rng rng(1);
+  auto s = make_scheduler("async-random", {});
+  const RunResult r = simulate(Configuration(3, idle(0, 0)), a->requirements().defaults, *a, *s, rng, o);
+  ASSERT_TRUE(r.stopped.has_value());
+  EXPECT_EQ(*r.stopped, StopReason::interrupted);
+  EXPECT_EQ(r.steps, 0u);
+  // Without a monitor the same run goes to its end.
+  Rng again(1);
+  const RunResult whole = simulate(Configuration(3, idle(0, 0)), a->requirements().defaults, *a, *s, again, {});
+  EXPECT_FALSE(whole.stopped.has_value());
+  EXPECT_TRUE(whole.scattered);
 }
 
 }  // namespace

@@ -111,5 +111,42 @@ TEST(TextIo, ToDouble) {
   EXPECT_DOUBLE_EQ(to_double(q(-3, 2)), -1.5);
 }
 
+
+TEST(Excerpt, ShortTextIsKeptLongTextIsCut) {
+  EXPECT_EQ(excerpt("1/2"), "1/2");
+  EXPECT_EQ(excerpt(std::string(40, 'x')), std::string(40, 'x'));
+  EXPECT_EQ(excerpt(std::string(41, 'x')), std::string(40, 'x') + "\u2026(41 chars)");
+  EXPECT_EQ(excerpt(std::string(100000, '7'), 10), "7777777777\u2026(100000 chars)");
+  EXPECT_EQ(excerpt("a\nb\tc"), "a?b?c");  // one line
+  // A UTF-8 character is never cut in the middle: 'é' is two bytes.
+  std::string accents;
+  for (int i = 0; i < 30; ++i) accents += "\u00e9";
+  const std::string cut = excerpt(accents, 5);
+  EXPECT_EQ(cut, "\u00e9\u00e9\u2026(60 chars)");
+}
+
+TEST(ParseRational, LongInputIsEchoedCut) {
+  const std::string digits(100000, '5');
+  for (const std::string& bad : {digits + "x", digits + "/0", "x" + digits}) {
+    try {
+      parse_rational(bad);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_LT(m.size(), 120u) << m.substr(0, 200);
+      EXPECT_NE(m.find("\u2026(" + std::to_string(bad.size()) + " chars)"), std::string::npos) << m;
+    }
+  }
+  try {
+    parse_point(digits + ";1");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 120u);
+    EXPECT_NE(std::string(e.what()).find("malformed point '5555"), std::string::npos) << e.what();
+  }
+  // A long valid value is read whole.
+  EXPECT_EQ(parse_rational(digits + "/5").get_den(), 1);
+}
+
 }  // namespace
 }  // namespace ascat
