@@ -10,7 +10,7 @@
 /// frame and u the distance from the robot's homothety of P about G to the
 /// nearest other robot's homothety or to G.
 ///
-/// Rationalised (DESIGN.md §1, "Exact numbers"), each point documented in
+/// Rationalised (docs/algorithms.md, "Decisions and deviations"), each point documented in
 /// alg3.cpp and docs/algorithms.md:
 ///  * G is the mean of the hull's vertices (the paper's "barycenter" of P,
 ///    read as the vertex centroid, which is rational and also defined when

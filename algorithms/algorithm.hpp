@@ -1,7 +1,7 @@
 #pragma once
 /// \file algorithm.hpp
 /// The robot side: an algorithm maps a view to an exact outcome distribution
-/// (DESIGN.md §2).  Algorithms are oblivious: nothing but the view is input.
+/// (docs/model.md).  Algorithms are oblivious: nothing but the view is input.
 
 #include "algorithms/distribution.hpp"
 #include "algorithms/model.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// \file model.hpp
-/// The vocabulary of the robot model (DESIGN.md §1): what robots sense and
+/// The vocabulary of the robot model (docs/model.md): what robots sense and
 /// how they move.  The rules that use it (legality of steps, views) live in
 /// engine/; the vocabulary sits here because algorithms declare their
 /// requirements in it.

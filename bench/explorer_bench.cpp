@@ -1,6 +1,6 @@
 // Canonical successors generated per second and bytes per stored state, for
 // Algorithm 1 with the alternating u, 5 robots, from all robots together
-// (issue 3's benchmark: basic proposals).  A successor is counted when it
+// (the explorer benchmark of docs/performance.md: basic proposals).  A successor is counted when it
 // has been generated, canonicalised, encoded and looked up in (or added to)
 // the state store, once per distinct action (the graph's transitions).  The
 // variants show the default extended proposals and the exact GMP path, the

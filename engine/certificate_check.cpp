@@ -1,4 +1,4 @@
-// The certificate checker (WITNESS.md "What a checker verifies").  The
+// The certificate checker (docs/certificates.md, "What a valid certificate establishes").  The
 // document is first read completely into plain structures, so that any
 // malformed field throws InputError (exit 2) before a semantic verdict is
 // reached; then the seven points and the scale rule are checked in a fixed
@@ -167,7 +167,7 @@ Action action_from_json(const Json& j, int robots, const std::string& where, con
       o.probability = rational_from_json(field(outs[i], "probability", w), w + ".probability");
       o.destination = point_from_json(field(outs[i], "destination", w), w + ".destination");
       o.next = next_from_json(field(outs[i], "next", w), w + ".next");
-      // "coins" is informational: checkers ignore it (WITNESS.md).
+      // "coins" is informational: checkers ignore it (docs/certificates.md).
       a.outcomes.push_back(std::move(o));
     }
   } else {

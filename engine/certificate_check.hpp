@@ -1,7 +1,7 @@
 #pragma once
 /// \file certificate_check.hpp
-/// The independent checker of `ascat-witness/1` certificates (WITNESS.md,
-/// DESIGN.md §4, docs/certificates.md "Checking a certificate").  It uses
+/// The independent checker of `ascat-witness/1` certificates
+/// (docs/certificates.md, "Checking a certificate").  It uses
 /// only the model rules (engine/model_rules.hpp) and the algorithms, never
 /// the explorer: everything a certificate claims is recomputed from scratch
 /// with exact rationals.
@@ -18,7 +18,7 @@ namespace ascat {
 
 struct CheckOptions {
   /// How far an infinite distribution is expanded to find a prefix step's
-  /// outcome (WITNESS.md point 7).  The checker expands in rounds (64, 512,
+  /// outcome (point 7 of the format).  The checker expands in rounds (64, 512,
   /// then this bound) and stops as soon as the outcome is found.
   std::size_t max_prefix_outcomes = 4096;
   /// When set, the checker polls this flag (a relaxed load between two
@@ -51,7 +51,8 @@ struct CheckResult {
   std::size_t actions = 0;  ///< listed actions
 };
 
-/// Re-checks a certificate from scratch: all seven points of WITNESS.md
+/// Re-checks a certificate from scratch: all seven points of the format
+/// (docs/certificates.md)
 /// plus the scale rule for min_move > 0.  Throws InputError naming the
 /// field for a malformed document (missing or mistyped field, bad rational
 /// or point, wrong "format", unknown algorithm or parameter, robot count

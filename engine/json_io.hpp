@@ -1,6 +1,6 @@
 #pragma once
 /// \file json_io.hpp
-/// JSON spelling of exact values (WITNESS.md conventions): rationals and
+/// JSON spelling of exact values (docs/certificates.md, "Exact values"): rationals and
 /// points as strings, robots, configurations, similarities and frames as
 /// objects.  Readers throw InputError naming the offending field.
 
@@ -26,7 +26,7 @@ Json to_json(const Robot& r);
 Json to_json(const Configuration& c);
 Json to_json(const Similarity& s);
 Json to_json(const Frame& f);
-/// An informational count (WITNESS.md `coins`): a JSON number, an integer
+/// An informational count (`coins` of a certificate): a JSON number, an integer
 /// when the value is one, otherwise its nearest double (never read back).
 Json count_to_json(const Rational& q);
 /// The certificate's `model` object (robots = n).

@@ -1,7 +1,7 @@
 #pragma once
 /// \file model_rules.hpp
 /// The rules of the ASYNC model (views: algorithms/view.hpp): legality of the two atomic steps and
-/// their effect on a configuration (DESIGN.md §1, docs/model.md).  The
+/// their effect on a configuration (docs/model.md).  The
 /// simulator, the explorer and the certificate checker all go through here.
 
 #include "algorithms/algorithm.hpp"

@@ -8,7 +8,7 @@ Quotient parse_quotient(const std::string& s) {
   if (s == "similarity") return Quotient::similarity;
   if (s == "direct-similarity") return Quotient::direct_similarity;
   if (s == "translation") return Quotient::translation;
-  throw InputError("unknown quotient '" + s + "' (expected similarity, direct-similarity or translation)");
+  throw InputError("unknown quotient '" + excerpt(s) + "' (expected similarity, direct-similarity or translation)");
 }
 
 std::string to_string(Quotient q) {

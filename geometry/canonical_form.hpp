@@ -1,7 +1,7 @@
 #pragma once
 /// \file canonical_form.hpp
 /// Exact canonical forms of configurations modulo a group of similarities
-/// (issue 3; DESIGN.md §3).  Robots stay labelled.
+/// (docs/explorer.md, "States and the canonical form").  Robots stay labelled.
 
 #include "geometry/configuration.hpp"
 #include "geometry/similarity.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /// \file configuration.hpp
 /// A configuration: `n` labelled robots, each a pair (location, destination).
-/// This is the whole game state (DESIGN.md §1): frames are not state.
+/// This is the whole game state (docs/model.md): frames are not state.
 
 #include "geometry/point.hpp"
 

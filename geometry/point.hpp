@@ -73,7 +73,7 @@ struct PointHash {
   std::size_t operator()(const Point& p) const { return hash_value(p); }
 };
 
-/// Prints the WITNESS.md spelling "x,y".
+/// Prints the certificate spelling "x,y".
 std::ostream& operator<<(std::ostream& os, const Point& p);
 
 }  // namespace ascat

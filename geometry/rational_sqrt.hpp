@@ -1,7 +1,7 @@
 #pragma once
 /// \file rational_sqrt.hpp
 /// Rational lower bounds of square roots, for the rationalised algorithms
-/// (DESIGN.md §1 "Exact numbers"): a length that must not exceed an
+/// (docs/algorithms.md, "Decisions and deviations"): a length that must not exceed an
 /// irrational one is chosen by comparing squares.
 
 #include "geometry/exact.hpp"

@@ -2,7 +2,7 @@
 /// \file similarity.hpp
 /// Exact similarities of the plane `w -> a*w + b` (direct) and
 /// `w -> a*conj(w) + b` (mirrored), and robots' frames, which are similarities
-/// centred on the robot (DESIGN.md §1, WITNESS.md).
+/// centred on the robot (docs/model.md, docs/certificates.md).
 
 #include "geometry/point.hpp"
 

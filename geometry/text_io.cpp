@@ -19,7 +19,7 @@ bool all_digits(std::string_view s) {
 }  // namespace
 
 Rational parse_rational(std::string_view text) {
-  // GMP's own parser accepts bases, white space and "+", which WITNESS.md
+  // GMP's own parser accepts bases, white space and "+", which the certificate format
   // does not; check the spelling first so that what we accept is exactly the
   // documented grammar.
   std::string_view body = text;

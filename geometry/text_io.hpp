@@ -1,6 +1,6 @@
 #pragma once
 /// \file text_io.hpp
-/// Text spelling of exact values, exactly as WITNESS.md fixes it: a rational
+/// Text spelling of exact values, exactly as the certificate format fixes it (docs/certificates.md): a rational
 /// is "p/q" or "p" (q > 0, reduced or not), a point is "x,y".
 
 #include "geometry/point.hpp"

@@ -11,7 +11,7 @@ namespace ascat {
 ProposalSet parse_proposal_set(const std::string& s) {
   if (s == "basic") return ProposalSet::basic;
   if (s == "extended") return ProposalSet::extended;
-  throw InputError("unknown --proposals '" + s + "' (expected basic or extended)");
+  throw InputError("unknown --proposals '" + excerpt(s) + "' (expected basic or extended)");
 }
 
 std::string to_string(ProposalSet p) { return p == ProposalSet::basic ? "basic" : "extended"; }

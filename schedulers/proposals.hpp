@@ -1,7 +1,7 @@
 #pragma once
 /// \file proposals.hpp
 /// The adversary's proposals: the finite set of frames and stops the
-/// explorer offers the scheduler in a state (DESIGN.md §3, issue 3).  Every
+/// explorer offers the scheduler in a state (docs/explorer.md, "The adversary's proposals").  Every
 /// proposal is a legal scheduler move, so a counterexample found with them
 /// is a real one; finding none is bounded evidence only.
 

@@ -10,7 +10,7 @@ FrameFamily parse_frame_family(const std::string& s) {
   if (s == "identity") return FrameFamily::identity;
   if (s == "rotations") return FrameFamily::rotations;
   if (s == "random") return FrameFamily::random;
-  throw InputError("unknown frame family '" + s + "' (expected identity, rotations or random)");
+  throw InputError("unknown frame family '" + excerpt(s) + "' (expected identity, rotations or random)");
 }
 
 std::string to_string(FrameFamily f) {
@@ -133,7 +133,7 @@ std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const Schedul
   if (name == "ssync") return std::make_unique<Synchronous>(false, o);
   if (name == "async-random") return std::make_unique<AsyncRandom>(o);
   if (name == "round-robin") return std::make_unique<RoundRobin>(o);
-  throw InputError("unknown scheduler '" + name + "' (known: " + scheduler_names() + ")");
+  throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 
 }  // namespace ascat

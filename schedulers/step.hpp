@@ -1,6 +1,6 @@
 #pragma once
 /// \file step.hpp
-/// The two atomic steps of the ASYNC model (DESIGN.md §1, docs/model.md):
+/// The two atomic steps of the ASYNC model (docs/model.md):
 /// the scheduler proposes them, the engine's model rules check and apply
 /// them.
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -72,7 +73,10 @@ struct Result {
   std::string out, err;
 };
 
-pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
+/// Starts ASCAT_BINARY with `args`; with `address_space` > 0, under that
+/// RLIMIT_AS (so that allocations fail with std::bad_alloc).
+pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err,
+            std::size_t address_space = 0) {
   std::vector<std::string> argv_s{ASCAT_BINARY};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -87,6 +91,10 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& out, const 
     ::dup2(in, 0);
     ::dup2(o, 1);
     ::dup2(e, 2);
+    if (address_space > 0) {
+      const struct rlimit r{address_space, address_space};
+      if (::setrlimit(RLIMIT_AS, &r) != 0) ::_exit(126);
+    }
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -194,6 +202,24 @@ TEST(LimitsCli, ASmallMemoryLimitHolds) {
   EXPECT_EQ(j.at("analysed"), true);
   EXPECT_LE(j.at("peak_memory_bytes").get<std::uint64_t>(), 64u << 20);
   EXPECT_EQ(j.at("memory_limit"), 64);
+}
+
+TEST(LimitsCli, AnAllocationFailureIsTheMemoryLimit) {
+  // Under a small address space allocations fail before any limit the
+  // monitor knows of is reached: std::bad_alloc, caught where it happens
+  // (the state is rolled back, the analysis stopped), gives the labelled
+  // partial report, never "internal error".
+  const std::string out = tmp("as.out"), err = tmp("as.err");
+  const pid_t pid = spawn(words(kPeriodic3 + " --max-states 100000000 --json --quiet"), out, err, 130u << 20);
+  ASSERT_GT(pid, 0);
+  const int status = wait_for(pid, 120);
+  EXPECT_EQ(status, 0) << slurp(out) << slurp(err);
+  const Json j = Json::parse(slurp(out), nullptr, false);
+  ASSERT_TRUE(j.is_object()) << slurp(out) << slurp(err);
+  EXPECT_EQ(j.at("stop"), "memory-limit");
+  EXPECT_EQ(j.at("verdict"), "none-incomplete");
+  EXPECT_GT(j.at("expanded").get<std::size_t>(), 1000u);
+  EXPECT_TRUE(slurp(err).empty()) << slurp(err);
 }
 
 TEST(LimitsCli, TheDefaultMemoryLimitIsReported) {

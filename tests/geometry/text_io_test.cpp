@@ -1,4 +1,4 @@
-// Text spelling of exact values (WITNESS.md): the strict grammar p, p/q, -p/q
+// Text spelling of exact values (docs/certificates.md): the strict grammar p, p/q, -p/q
 // and x,y.
 #include "geometry/text_io.hpp"
 
