@@ -643,6 +643,7 @@ int run_search(const std::vector<std::string>& args) {
     j["transitions"] = st.transitions;
     j["complete"] = complete;
     j["seconds"] = seconds;
+    j["seconds_all_runs"] = rs.seconds_before + seconds;
     j["expanded"] = st.expanded;
     j["actions"] = st.actions;
     j["unexplored"] = st.unexplored();
@@ -738,7 +739,9 @@ int run_search(const std::vector<std::string>& args) {
   std::cout << "; unexplored: " << st.unexplored() << " ("
             << st.states - st.expanded << " states not expanded, " << st.dropped << " successors dropped, "
             << st.truncated_actions << " truncated computes)\n"
-            << std::fixed << std::setprecision(2) << "seconds: " << seconds << ", peak memory: "
+            << std::fixed << std::setprecision(2) << "seconds: " << seconds;
+  if (resumed) std::cout << " (" << rs.seconds_before + seconds << " with the runs before the resume)";
+  std::cout << ", peak memory: "
             << (peak_memory >> 20) << " MiB, store: " << std::setprecision(1) << per_state << " bytes/state\n"
             << "arithmetic: " << to_string(arithmetic) << " (" << ex.integer_states() << " of " << st.expanded
             << " expanded states on the integer path, " << ex.exact_fallbacks() << " successors computed exactly)\n";

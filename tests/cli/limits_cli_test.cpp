@@ -152,7 +152,7 @@ Json search_json(const std::string& args, double timeout = 120) {
 
 /// The report without what measures this run rather than the search.
 Json comparable(Json j) {
-  for (const char* k : {"seconds", "peak_memory_bytes", "checkpoint"}) j.erase(k);
+  for (const char* k : {"seconds", "seconds_all_runs", "peak_memory_bytes", "checkpoint"}) j.erase(k);
   if (j.contains("strategy")) j["strategy"].erase("seconds_all_searches");
   return j;
 }
@@ -268,6 +268,9 @@ TEST(ResumeCli, AfterATimeLimitTheResumedSearchIsTheUninterruptedOne) {
   const Json resumed = search_json("search --resume " + dir + " --time-limit 0");
   EXPECT_EQ(comparable(resumed), comparable(whole));
   EXPECT_EQ(resumed.at("checkpoint").at("resumed"), true);
+  // The time of the first run is counted in the resumed report.
+  EXPECT_GT(resumed.at("seconds_all_runs").get<double>(), resumed.at("seconds").get<double>());
+  EXPECT_EQ(whole.at("seconds_all_runs"), whole.at("seconds"));
 }
 
 TEST(ResumeCli, AfterSigkillTheResumedSearchIsTheUninterruptedOne) {
