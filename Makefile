@@ -33,11 +33,18 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j$(JOBS)
 
-# The whole ctest suite, every target built with ASan + UBSan (g++).
+# The whole ctest suite, every target built with ASan + UBSan (g++), but
+# for the two tests that hold the process to a resident size or an address
+# space: ASan's shadow memory and quarantine make both meaningless (its
+# shadow alone reserves terabytes of address space), so they run in the
+# normal build only, and this target says so.
+SANITIZE_EXCLUDED := LimitsCli\.ASmallMemoryLimitHolds|LimitsCli\.AnAllocationFailureIsTheMemoryLimit
 test-sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) $(CHECKED_FLAGS) -DBUILD_TESTING=ON -DASCAT_SANITIZE=ON >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS)
-	@cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure --no-tests=error -j$(JOBS)
+	@echo "test-sanitize: not run under ASan (memory limits): $(SANITIZE_EXCLUDED)"
+	@cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure --no-tests=error -j$(JOBS) \
+	  -E '$(SANITIZE_EXCLUDED)'
 
 # The libFuzzer harnesses of tests/fuzz (clang++), FUZZ_SECONDS each, on a
 # copy of their seed corpus; findings are saved under $(FUZZ_BUILD)/fuzz-run.

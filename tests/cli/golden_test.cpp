@@ -19,7 +19,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
 using namespace ascat::testing;
 
 const fs::path kGolden = fs::path(ASCAT_SOURCE_DIR) / "tests" / "golden";
@@ -72,9 +72,10 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 /// than what it computed.  A JSON report loses those fields; a text report
 /// has its `seconds:` line and the strategy's total seconds blanked.
 std::string comparable(const std::string& out) {
-  const Json j = Json::parse(out, nullptr, false);
+  // Ordered: the report's key order is part of its bytes.
+  const OrderedJson j = OrderedJson::parse(out, nullptr, false);
   if (j.is_object()) {
-    Json k = j;
+    OrderedJson k = j;
     for (const char* f : {"seconds", "seconds_all_runs", "peak_memory_bytes"}) k.erase(f);
     if (k.contains("strategy") && k["strategy"].is_object()) k["strategy"].erase("seconds_all_searches");
     return k.dump(2) + "\n";
