@@ -1,7 +1,6 @@
 #include "algorithms/alg1.hpp"
 
 #include "algorithms/u_sequence.hpp"
-#include "geometry/errors.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -205,21 +204,18 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_alg1(const AlgorithmSpec& spec) {
-  std::string u = "circle";
-  Weights w = Weights::geometric;
-  for (const auto& [k, v] : spec.params) {
-    if (k == "u") {
-      u = v;
-    } else if (k == "weights") {
-      if (v == "geometric") w = Weights::geometric;
-      else if (v == "inverse-square") w = Weights::inverse_square;
-      else throw InputError("unknown --weights '" + excerpt(v) + "' (expected geometric or inverse-square)");
-    } else {
-      throw InputError("algorithm 'alg1' has no parameter '" + excerpt(k) + "'");
-    }
-  }
-  return std::make_unique<Alg1>(make_u_sequence(u), w);
+AlgorithmEntry alg1_entry() {
+  return {"alg1", "Algorithm 1 (Section 4): blind rigid scattering with u(i)",
+          "blind + weak-local", "2 (1 with real u)",
+          {{"u", "circle|alternating|periodic:x,y;x,y;...", {}, "circle", "u sequence"},
+           {"weights", "geometric|inverse-square (simulation only)", {"geometric", "inverse-square"}, "geometric",
+            "weights"}},
+          [](const AlgorithmSpec& spec) -> std::unique_ptr<Algorithm> {
+            // make_algorithm() has checked the weights against the choices.
+            const Weights w =
+                spec.params.at("weights") == "inverse-square" ? Weights::inverse_square : Weights::geometric;
+            return std::make_unique<Alg1>(make_u_sequence(spec.params.at("u")), w);
+          }};
 }
 
 }  // namespace ascat

@@ -8,12 +8,13 @@
 
 namespace ascat {
 
-/// Parameters: `u` (default `circle`, see make_u_sequence), `weights`
-/// (`geometric`, default and exact; or `inverse-square`, the 6/(pi^2 i^2)
-/// variant of Section 6, for simulation only: its probabilities are
-/// rational approximations and the distribution is marked inexact).
-/// Sensors: blind + weak local multiplicity.  Dimensions: 2, and 1 when
-/// every u value is real.  Throws InputError for bad parameters.
-std::unique_ptr<Algorithm> make_alg1(const AlgorithmSpec& spec);
+/// The catalogue entry of Algorithm 1.  Parameters: `u` (default `circle`,
+/// see make_u_sequence), `weights` (`geometric`, default and exact; or
+/// `inverse-square`, the 6/(pi^2 i^2) variant of Section 6, for simulation
+/// only: its probabilities are rational approximations and the
+/// distribution is marked inexact).  Sensors: blind + weak local
+/// multiplicity.  Dimensions: 2, and 1 when every u value is real.  The
+/// factory throws InputError for a malformed u.
+AlgorithmEntry alg1_entry();
 
 }  // namespace ascat

@@ -1,7 +1,5 @@
 #include "algorithms/alg2.hpp"
 
-#include "geometry/errors.hpp"
-
 namespace ascat {
 
 namespace {
@@ -62,11 +60,12 @@ public:
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_alg2(const AlgorithmSpec& spec) {
-  if (!spec.params.empty()) {
-    throw InputError("algorithm 'alg2' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
-  }
-  return std::make_unique<Alg2>();
+AlgorithmEntry alg2_entry() {
+  return {"alg2", "Algorithm 2 (Section 5.1): flexible scattering on the line, steps u/3",
+          "vision + weak-local", "1", {},
+          [](const AlgorithmSpec&) -> std::unique_ptr<Algorithm> { return std::make_unique<Alg2>(); }};
 }
+
+std::unique_ptr<Algorithm> make_alg2(const AlgorithmSpec& spec) { return make_algorithm(alg2_entry(), spec); }
 
 }  // namespace ascat

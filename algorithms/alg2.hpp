@@ -10,11 +10,14 @@
 
 namespace ascat {
 
-/// No parameters (any parameter is an InputError naming it).
+/// The catalogue entry of Algorithm 2.  No parameters.
 /// Sensors: vision + weak local multiplicity.  Dimension: 1 only.
 /// Default model: the line, vision, weak-local, flexible, min-move 0.
 /// Outcomes: two, 1/2 each, one coin; exact and finite.
 /// Cost of one Compute: O(k) exact comparisons for k occupied locations.
+AlgorithmEntry alg2_entry();
+/// make_algorithm(alg2_entry(), spec): any parameter is an InputError
+/// naming it.
 std::unique_ptr<Algorithm> make_alg2(const AlgorithmSpec& spec);
 
 }  // namespace ascat

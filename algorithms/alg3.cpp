@@ -1,7 +1,6 @@
 #include "algorithms/alg3.hpp"
 
 #include "geometry/convex_hull.hpp"
-#include "geometry/errors.hpp"
 #include "geometry/rational_sqrt.hpp"
 
 #include <cassert>
@@ -196,11 +195,12 @@ public:
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_alg3(const AlgorithmSpec& spec) {
-  if (!spec.params.empty()) {
-    throw InputError("algorithm 'alg3' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
-  }
-  return std::make_unique<Alg3>();
+AlgorithmEntry alg3_entry() {
+  return {"alg3", "Algorithm 3 (Section 5.2): flexible scattering in the plane, rationalised",
+          "vision + weak-local", "2", {},
+          [](const AlgorithmSpec&) -> std::unique_ptr<Algorithm> { return std::make_unique<Alg3>(); }};
 }
+
+std::unique_ptr<Algorithm> make_alg3(const AlgorithmSpec& spec) { return make_algorithm(alg3_entry(), spec); }
 
 }  // namespace ascat

@@ -27,12 +27,15 @@
 
 namespace ascat {
 
-/// No parameters (any parameter is an InputError naming it).
+/// The catalogue entry of Algorithm 3.  No parameters.
 /// Sensors: vision + weak local multiplicity.  Dimension: 2 only.
 /// Default model: the plane, vision, weak-local, flexible, min-move 0.
 /// Outcomes: at most four, exact and finite, two coins.
 /// Cost of one Compute: O(k log k) for the hull of k occupied locations plus
 /// O(k h) exact operations for the gauges (h hull vertices).
+AlgorithmEntry alg3_entry();
+/// make_algorithm(alg3_entry(), spec): any parameter is an InputError
+/// naming it.
 std::unique_ptr<Algorithm> make_alg3(const AlgorithmSpec& spec);
 
 }  // namespace ascat

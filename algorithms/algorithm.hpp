@@ -7,8 +7,10 @@
 #include "algorithms/model.hpp"
 #include "algorithms/view.hpp"
 
+#include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,18 +86,73 @@ public:
 /// a dimension it does not run in.  More sensors than needed are fine.
 void check_model(const Algorithm& a, const Model& model);
 
-/// Builds an algorithm by name.  Throws InputError for an unknown name or a
-/// malformed or unknown parameter, naming it.
+/// One parameter an algorithm takes, declared in its AlgorithmEntry.  It is
+/// spelt `--name VALUE` on the command line of `search` and `simulate`
+/// (`name = VALUE` in a `--config` file) and `"name": "VALUE"` in a
+/// certificate's `algorithm.params`.
+struct Parameter {
+  /// Lower-case letters, digits and '-', starting with a letter, and not
+  /// already an option of `search` or `simulate`: "u".
+  std::string name;
+  /// The values it takes, as the help shows them:
+  /// "circle|alternating|periodic:x,y;x,y;...".  Empty: the choices joined
+  /// by '|' (one of the two is needed).
+  std::string values;
+  /// When not empty, the only values accepted: make_algorithm() refuses any
+  /// other.  Empty: any text, which the factory parses (and refuses).
+  std::vector<std::string> choices;
+  /// The value taken when the parameter is not given; none: it must be.
+  std::optional<std::string> default_value;
+  /// What it is, a few words that read well before the values: "u sequence"
+  /// (not empty).
+  std::string help;
+};
+
+/// The values of `p` as the help shows them (Parameter::values, or the
+/// choices joined by '|').
+std::string shown_values(const Parameter& p);
+
+/// Builds the algorithm from a checked spec: its `params` hold exactly the
+/// declared parameters, each one given or defaulted, every value among the
+/// choices when the parameter has any.  Throws InputError for a value it
+/// cannot parse, naming the option (`--name`).
+using AlgorithmFactory = std::function<std::unique_ptr<Algorithm>(const AlgorithmSpec&)>;
+
+/// An algorithm as the catalogue knows it: what `ascat algorithms` prints,
+/// what the command line offers, and how to build it.
+struct AlgorithmEntry {
+  std::string name;        ///< as --algorithm and a certificate spell it: "alg1"
+  std::string paper;       ///< one line: where it comes from and what it does
+  std::string sensors;     ///< what it needs and uses: "blind + weak-local"
+  std::string dimensions;  ///< where it runs: "2 (1 with real u)"
+  std::vector<Parameter> parameters;
+  AlgorithmFactory make;
+};
+
+/// Checks `spec.params` against `entry.parameters` and builds the algorithm
+/// through `entry.make` (spec.name is not looked at: the entry names the
+/// algorithm).  Throws InputError, naming the parameter, for a parameter
+/// the entry does not declare, a value outside its choices, or a parameter
+/// without default that is not given; the factory's own InputError for a
+/// value it cannot parse passes through.  Cost: that of the factory.
+std::unique_ptr<Algorithm> make_algorithm(const AlgorithmEntry& entry, const AlgorithmSpec& spec);
+
+/// The same, for the catalogue entry named `spec.name`.  Throws InputError
+/// for an unknown name, listing the known ones.
 std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec);
 
-/// One catalogue line per algorithm, for `ascat algorithms`.
-struct CatalogueEntry {
-  std::string name;
-  std::string paper;
-  std::string sensors;
-  std::string dimensions;
-  std::string parameters;
-};
-const std::vector<CatalogueEntry>& algorithm_catalogue();
+/// Adds `entry` to the catalogue, after the built-in algorithms and those
+/// registered before: make_algorithm() then builds it and
+/// algorithm_catalogue() lists it.  Throws std::invalid_argument (a
+/// programming error, not a user's) for an entry without a name, with the
+/// name of an algorithm already in the catalogue, without a factory, with
+/// a malformed or repeated parameter name, a parameter without help or
+/// values, or a default outside its parameter's choices.  Thread-safe.
+void register_algorithm(AlgorithmEntry entry);
+
+/// Every algorithm, for `ascat algorithms` and the command-line options:
+/// the built-in ones in the order of algorithms/registry.cpp, then the
+/// registered ones in the order of registration.  Thread-safe.
+std::vector<AlgorithmEntry> algorithm_catalogue();
 
 }  // namespace ascat

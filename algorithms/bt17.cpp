@@ -1,6 +1,5 @@
 #include "algorithms/bt17.hpp"
 
-#include "geometry/errors.hpp"
 #include "algorithms/voronoi_choices.hpp"
 
 namespace ascat {
@@ -37,11 +36,12 @@ public:
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_bt17(const AlgorithmSpec& spec) {
-  if (!spec.params.empty()) {
-    throw InputError("algorithm 'bt17' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
-  }
-  return std::make_unique<Bt17>();
+AlgorithmEntry bt17_entry() {
+  return {"bt17", "Bramas-Tixeuil SSYNC: uniform among f = (occupied locations + 1) points of the Voronoi cell",
+          "vision (+ weak-local if present)", "2, 1", {},
+          [](const AlgorithmSpec&) -> std::unique_ptr<Algorithm> { return std::make_unique<Bt17>(); }};
 }
+
+std::unique_ptr<Algorithm> make_bt17(const AlgorithmSpec& spec) { return make_algorithm(bt17_entry(), spec); }
 
 }  // namespace ascat

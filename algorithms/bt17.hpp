@@ -22,12 +22,15 @@
 
 namespace ascat {
 
-/// No parameters (any parameter is an InputError naming it).
+/// The catalogue entry of bt17.  No parameters.
 /// Sensors: vision; weak local multiplicity optional (a robot whose bit says
 /// it is alone stays; without the bit it always draws).  Dimensions: 2 and
 /// 1.  Default model: the plane, vision, no multiplicity, rigid, min-move 0.
 /// Outcomes: f, probability 1/f each, ceil(log2 f) coins (the bits indexing
 /// the choice).  Cost: O(k) exact operations for k occupied locations.
+AlgorithmEntry bt17_entry();
+/// make_algorithm(bt17_entry(), spec): any parameter is an InputError
+/// naming it.
 std::unique_ptr<Algorithm> make_bt17(const AlgorithmSpec& spec);
 
 }  // namespace ascat

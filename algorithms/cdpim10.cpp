@@ -42,12 +42,8 @@ private:
   int n_;
 };
 
-}  // namespace
-
-std::unique_ptr<Algorithm> make_cdpim10(const AlgorithmSpec& spec) {
-  if (!spec.params.empty()) {
-    throw InputError("algorithm 'cdpim10' has no parameter '" + excerpt(spec.params.begin()->first) + "'");
-  }
+/// The factory: n comes with the spec, not as a parameter.
+std::unique_ptr<Algorithm> build_cdpim10(const AlgorithmSpec& spec) {
   if (spec.robots < 1) {
     throw InputError("algorithm 'cdpim10' knows the number of robots n: give n (robots >= 1)");
   }
@@ -59,5 +55,14 @@ std::unique_ptr<Algorithm> make_cdpim10(const AlgorithmSpec& spec) {
   }
   return std::make_unique<Cdpim10>(spec.robots);
 }
+
+}  // namespace
+
+AlgorithmEntry cdpim10_entry() {
+  return {"cdpim10", "Clement et al. SSYNC: uniform among n^2 points of the Voronoi cell (knows n)",
+          "vision (+ weak-local if present)", "2, 1", {}, build_cdpim10};
+}
+
+std::unique_ptr<Algorithm> make_cdpim10(const AlgorithmSpec& spec) { return make_algorithm(cdpim10_entry(), spec); }
 
 }  // namespace ascat

@@ -22,14 +22,17 @@
 
 namespace ascat {
 
-/// Needs n = spec.robots >= 1 (0 means "not given": InputError), at most
-/// 1024 (n^2 outcomes are listed).  No parameters (any parameter is an
-/// InputError naming it).  Sensors: vision; weak local multiplicity
+/// The catalogue entry of cdpim10.  Needs n = spec.robots >= 1 (0 means
+/// "not given": InputError), at most 1024 (n^2 outcomes are listed).  No
+/// parameters.  Sensors: vision; weak local multiplicity
 /// optional (a robot whose bit says it is alone stays; without the bit it
 /// always draws).  Dimensions: 2 and 1.  Default model: the plane, vision,
 /// no multiplicity, rigid, min-move 0.  Outcomes: n^2, probability 1/n^2
 /// each, ceil(log2 n^2) coins (the bits indexing the choice).
 /// Cost: O(n^2 + k) exact operations for k occupied locations.
+AlgorithmEntry cdpim10_entry();
+/// make_algorithm(cdpim10_entry(), spec): any parameter is an InputError
+/// naming it.
 std::unique_ptr<Algorithm> make_cdpim10(const AlgorithmSpec& spec);
 
 }  // namespace ascat

@@ -1,7 +1,6 @@
 #include "algorithms/dp09.hpp"
 
 #include "algorithms/voronoi_choices.hpp"
-#include "geometry/errors.hpp"
 #include "geometry/rational_sqrt.hpp"
 
 #include <algorithm>
@@ -136,18 +135,16 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_dp09(const AlgorithmSpec& spec) {
-  bool pairs = false;
-  for (const auto& [k, v] : spec.params) {
-    if (k == "candidates") {
-      if (v == "basic") pairs = false;
-      else if (v == "pairs") pairs = true;
-      else throw InputError("unknown --candidates '" + excerpt(v) + "' for 'dp09' (expected basic or pairs)");
-    } else {
-      throw InputError("algorithm 'dp09' has no parameter '" + excerpt(k) + "'");
-    }
-  }
-  return std::make_unique<Dp09>(pairs);
+AlgorithmEntry dp09_entry() {
+  return {"dp09", "Dieudonne-Petit SSYNC: coin, then a scheduler-chosen point of the Voronoi cell",
+          "vision (+ weak-local if present)", "2, 1",
+          {{"candidates", "", {"basic", "pairs"}, "basic", "candidates"}},
+          [](const AlgorithmSpec& spec) -> std::unique_ptr<Algorithm> {
+            // make_algorithm() has checked the value against the choices.
+            return std::make_unique<Dp09>(spec.params.at("candidates") == "pairs");
+          }};
 }
+
+std::unique_ptr<Algorithm> make_dp09(const AlgorithmSpec& spec) { return make_algorithm(dp09_entry(), spec); }
 
 }  // namespace ascat

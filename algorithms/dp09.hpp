@@ -34,8 +34,8 @@
 
 namespace ascat {
 
-/// Parameter `candidates`: `basic` (default) or `pairs` (adds the pair
-/// candidates above).  Any other parameter is an InputError naming it.
+/// The catalogue entry of dp09.  Parameter `candidates`: `basic` (default)
+/// or `pairs` (adds the pair candidates above).
 /// Sensors: vision; weak local multiplicity optional: a robot whose bit says
 /// it is alone stays, a robot without the bit always tosses (as in the
 /// original).  Dimensions: 2 and 1.
@@ -43,6 +43,9 @@ namespace ascat {
 /// Alternatives: 8 |O| (basic) plus |O|(|O|-1)/2 (pairs) at most, each a
 /// two-outcome distribution with one coin.  Cost: O(k^2 log k) for k
 /// occupied locations (sorting the candidates).
+AlgorithmEntry dp09_entry();
+/// make_algorithm(dp09_entry(), spec): another parameter or another value
+/// of `candidates` is an InputError naming it.
 std::unique_ptr<Algorithm> make_dp09(const AlgorithmSpec& spec);
 
 }  // namespace ascat

@@ -1,76 +1,118 @@
-// The catalogue of algorithms: one line per algorithm, with the factory
-// that builds it.  `ascat algorithms` prints this table.
+// The catalogue of algorithms: the built-in ones, one line each, then those
+// registered at run time.  `ascat algorithms` prints it; the command line
+// offers the union of its parameters.
 #include "algorithms/algorithm.hpp"
 
 #include "algorithms/alg1.hpp"
-#include "algorithms/table.hpp"
 #include "algorithms/alg2.hpp"
 #include "algorithms/alg3.hpp"
-#include "algorithms/dp09.hpp"
-#include "algorithms/cdpim10.hpp"
 #include "algorithms/bt17.hpp"
-// ALGORITHM HEADERS
+#include "algorithms/cdpim10.hpp"
+#include "algorithms/dp09.hpp"
+#include "algorithms/table.hpp"
 
 #include "geometry/errors.hpp"
 
-#include <functional>
+#include <algorithm>
+#include <cctype>
+#include <mutex>
+#include <stdexcept>
 
 namespace ascat {
 
 namespace {
 
-struct Registered {
-  CatalogueEntry entry;
-  std::function<std::unique_ptr<Algorithm>(const AlgorithmSpec&)> make;
+/// The built-in algorithms, in the order `ascat algorithms` lists them.
+std::vector<AlgorithmEntry> built_in() {
+  return {
+      alg1_entry(),
+      alg2_entry(),
+      alg3_entry(),
+      dp09_entry(),
+      cdpim10_entry(),
+      bt17_entry(),
+      table_entry(),
+  };
+}
+
+/// A parameter name must be usable as an option (`--name`) and as an INI
+/// key.
+bool valid_parameter_name(const std::string& s) {
+  if (s.empty() || !std::islower(static_cast<unsigned char>(s.front()))) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-';
+  });
+}
+
+/// Throws std::invalid_argument when `e` cannot join `catalogue`.
+void check_entry(const AlgorithmEntry& e, const std::vector<AlgorithmEntry>& catalogue) {
+  const std::string who = "algorithm entry '" + e.name + "': ";
+  if (e.name.empty()) throw std::invalid_argument("algorithm entry without a name");
+  for (const AlgorithmEntry& other : catalogue) {
+    if (other.name == e.name) throw std::invalid_argument(who + "the name is taken");
+  }
+  if (!e.make) throw std::invalid_argument(who + "no factory");
+  for (std::size_t i = 0; i < e.parameters.size(); ++i) {
+    const Parameter& p = e.parameters[i];
+    if (!valid_parameter_name(p.name)) throw std::invalid_argument(who + "malformed parameter name '" + p.name + "'");
+    if (p.help.empty() || shown_values(p).empty()) {
+      throw std::invalid_argument(who + "parameter '" + p.name + "' without help or values");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (e.parameters[j].name == p.name) throw std::invalid_argument(who + "parameter '" + p.name + "' twice");
+    }
+    if (p.default_value && !p.choices.empty() &&
+        std::find(p.choices.begin(), p.choices.end(), *p.default_value) == p.choices.end()) {
+      throw std::invalid_argument(who + "the default of '" + p.name + "' is not one of its choices");
+    }
+  }
+}
+
+/// The catalogue and the lock that guards it.  The built-in entries pass
+/// the same checks as registered ones, so that a slip in a declaration
+/// fails on the first use of the catalogue, in every test.
+struct Catalogue {
+  std::mutex lock;
+  std::vector<AlgorithmEntry> entries;
+
+  Catalogue() {
+    for (AlgorithmEntry& e : built_in()) {
+      check_entry(e, entries);
+      entries.push_back(std::move(e));
+    }
+  }
 };
 
-const std::vector<Registered>& registry() {
-  static const std::vector<Registered> r = {
-      {{"alg1", "Algorithm 1 (Section 4): blind rigid scattering with u(i)",
-        "blind + weak-local", "2 (1 with real u)",
-        "--u circle|alternating|periodic:x,y;...  --weights geometric|inverse-square"},
-       make_alg1},
-      {{"alg2", "Algorithm 2 (Section 5.1): flexible scattering on the line, steps u/3",
-        "vision + weak-local", "1", "none"},
-       make_alg2},
-      {{"alg3", "Algorithm 3 (Section 5.2): flexible scattering in the plane, rationalised",
-        "vision + weak-local", "2", "none"},
-       make_alg3},
-      {{"dp09", "Dieudonne-Petit SSYNC: coin, then a scheduler-chosen point of the Voronoi cell",
-        "vision (+ weak-local if present)", "2, 1", "--candidates basic|pairs"},
-       make_dp09},
-      {{"cdpim10", "Clement et al. SSYNC: uniform among n^2 points of the Voronoi cell (knows n)",
-        "vision (+ weak-local if present)", "2, 1", "none (uses the number of robots n)"},
-       make_cdpim10},
-      {{"bt17", "Bramas-Tixeuil SSYNC: uniform among f = (occupied locations + 1) points of the Voronoi cell",
-        "vision (+ weak-local if present)", "2, 1", "none"},
-       make_bt17},
-      // ALGORITHM ENTRIES
-      {{"table", "blind robot given by a finite distribution (Theorem 7)", "blind (+ weak-local if present)",
-        "2 (1 with real outcomes)", "--outcomes \"p:x,y;p:x,y;...\""},
-       make_table},
-  };
-  return r;
+Catalogue& catalogue() {
+  static Catalogue c;
+  return c;
 }
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec) {
-  for (const Registered& r : registry()) {
-    if (r.entry.name == spec.name) return r.make(spec);
-  }
-  std::string names;
-  for (const Registered& r : registry()) names += (names.empty() ? "" : ", ") + r.entry.name;
-  throw InputError("unknown algorithm '" + excerpt(spec.name) + "' (known: " + names + ")");
+void register_algorithm(AlgorithmEntry entry) {
+  Catalogue& c = catalogue();
+  const std::lock_guard<std::mutex> guard(c.lock);
+  check_entry(entry, c.entries);
+  c.entries.push_back(std::move(entry));
 }
 
-const std::vector<CatalogueEntry>& algorithm_catalogue() {
-  static const std::vector<CatalogueEntry> c = [] {
-    std::vector<CatalogueEntry> v;
-    for (const Registered& r : registry()) v.push_back(r.entry);
-    return v;
-  }();
-  return c;
+std::vector<AlgorithmEntry> algorithm_catalogue() {
+  Catalogue& c = catalogue();
+  const std::lock_guard<std::mutex> guard(c.lock);
+  return c.entries;
+}
+
+std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec) {
+  // The factory runs on a copy, outside the lock: it may take its time (a
+  // long --u) and may itself look at the catalogue.
+  const std::vector<AlgorithmEntry> entries = algorithm_catalogue();
+  for (const AlgorithmEntry& e : entries) {
+    if (e.name == spec.name) return make_algorithm(e, spec);
+  }
+  std::string names;
+  for (const AlgorithmEntry& e : entries) names += (names.empty() ? "" : ", ") + e.name;
+  throw InputError("unknown algorithm '" + excerpt(spec.name) + "' (known: " + names + ")");
 }
 
 }  // namespace ascat

@@ -36,14 +36,10 @@ private:
   std::string spelling_;
 };
 
-}  // namespace
-
-std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec) {
-  std::string text;
-  for (const auto& [k, v] : spec.params) {
-    if (k == "outcomes") text = v;
-    else throw InputError("algorithm 'table' has no parameter '" + excerpt(k) + "'");
-  }
+std::unique_ptr<Algorithm> build_table(const AlgorithmSpec& spec) {
+  const std::string& text = spec.params.at("outcomes");
+  // make_algorithm() has seen that the outcomes are given, but they may be
+  // given empty.
   if (text.empty()) throw InputError("--outcomes: algorithm 'table' needs a distribution \"p:x,y;...\"");
   Distribution d;
   // Equal destinations are merged through an index, so that a table of k
@@ -82,6 +78,15 @@ std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec) {
                      ", not 1");
   }
   return std::make_unique<Table>(std::move(d), text);
+}
+
+}  // namespace
+
+AlgorithmEntry table_entry() {
+  return {"table", "blind robot given by a finite distribution (Theorem 7)",
+          "blind (+ weak-local if present)", "2 (1 with real outcomes)",
+          {{"outcomes", "\"p:x,y;p:x,y;...\"", {}, std::nullopt, "a distribution"}},
+          build_table};
 }
 
 }  // namespace ascat

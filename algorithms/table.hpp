@@ -9,10 +9,11 @@
 
 namespace ascat {
 
-/// Parameter `outcomes`: `p:x,y;p:x,y;...` with positive probabilities
-/// summing to 1; equal destinations are merged.  Sensors: blind, no
-/// multiplicity needed.  Dimensions: 2, and 1 when every destination is
-/// real.  Throws InputError for a malformed table.
-std::unique_ptr<Algorithm> make_table(const AlgorithmSpec& spec);
+/// The catalogue entry of table.  Parameter `outcomes` (no default):
+/// `p:x,y;p:x,y;...` with positive probabilities summing to 1; equal
+/// destinations are merged.  Sensors: blind, no multiplicity needed.
+/// Dimensions: 2, and 1 when every destination is real.  The factory throws
+/// InputError for a malformed table, naming --outcomes.
+AlgorithmEntry table_entry();
 
 }  // namespace ascat

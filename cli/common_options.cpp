@@ -5,25 +5,88 @@
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
 namespace ascat::cli {
 
+namespace {
+
+/// One option of the command line for the parameters of that name.
+struct ParameterOption {
+  std::string name;
+  std::string help;  ///< "alg1: u sequence circle|alternating|...", one part per wording
+};
+
+/// The union of the parameters of `catalogue`: one option per name, in the
+/// order of the first declaration.  Algorithms that declare a name with the
+/// same help and values share one part of the help ("a, b: ..."); another
+/// wording adds a part ("a: ...; b: ...").
+std::vector<ParameterOption> parameter_options(const std::vector<AlgorithmEntry>& catalogue) {
+  struct Wording {
+    std::string algorithms, text;
+  };
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<Wording>> wordings;
+  for (const AlgorithmEntry& e : catalogue) {
+    for (const Parameter& p : e.parameters) {
+      std::vector<Wording>& w = wordings[p.name];
+      if (w.empty()) names.push_back(p.name);
+      const std::string text = p.help + " " + shown_values(p);
+      const auto same = std::find_if(w.begin(), w.end(), [&](const Wording& x) { return x.text == text; });
+      if (same == w.end()) w.push_back({e.name, text});
+      else same->algorithms += ", " + e.name;
+    }
+  }
+  std::vector<ParameterOption> options;
+  for (const std::string& name : names) {
+    std::string help;
+    for (const Wording& w : wordings[name]) help += (help.empty() ? "" : "; ") + w.algorithms + ": " + w.text;
+    options.push_back({name, help});
+  }
+  return options;
+}
+
+/// The parameters given in `vm`, among those the catalogue declares.
+/// Throws InputError for one that `algorithm` does not take; an unknown
+/// algorithm is left to make_algorithm(), which lists the known ones.
+std::map<std::string, std::string> given_parameters(const po::variables_map& vm, const std::string& algorithm) {
+  const std::vector<AlgorithmEntry> catalogue = algorithm_catalogue();
+  const auto chosen = std::find_if(catalogue.begin(), catalogue.end(),
+                                   [&](const AlgorithmEntry& e) { return e.name == algorithm; });
+  std::map<std::string, std::string> params;
+  for (const ParameterOption& o : parameter_options(catalogue)) {
+    if (!vm.count(o.name)) continue;
+    if (chosen != catalogue.end() && std::none_of(chosen->parameters.begin(), chosen->parameters.end(),
+                                                  [&](const Parameter& p) { return p.name == o.name; })) {
+      std::string takes;
+      for (const Parameter& p : chosen->parameters) takes += (takes.empty() ? "--" : ", --") + p.name;
+      throw InputError("--" + o.name + " is not a parameter of algorithm '" + algorithm + "' (it takes " +
+                       (takes.empty() ? "none" : takes) + "; see ascat algorithms)");
+    }
+    params[o.name] = vm[o.name].as<std::string>();
+  }
+  return params;
+}
+
+}  // namespace
+
 void add_algorithm_options(po::options_description& d) {
   d.add_options()
-      ("algorithm", po::value<std::string>()->default_value("alg1"), "algorithm name (see `ascat algorithms`)")
-      ("u", po::value<std::string>(), "alg1: u sequence circle|alternating|periodic:x,y;x,y;...")
-      ("weights", po::value<std::string>(), "alg1: geometric (exact) | inverse-square (simulation only)")
-      ("outcomes", po::value<std::string>(), "table: distribution \"p:x,y;p:x,y;...\"")
-      ("candidates", po::value<std::string>(), "dp09: basic|pairs")
+      ("algorithm", po::value<std::string>()->default_value("alg1"), "algorithm name (see `ascat algorithms`)");
+  for (const ParameterOption& o : parameter_options(algorithm_catalogue())) {
+    d.add_options()(o.name.c_str(), po::value<std::string>(), o.help.c_str());
+  }
+  d.add_options()
       ("robots", po::value<int>()->default_value(3), "number of robots")
       ("max-outcomes", po::value<std::size_t>()->default_value(32),
        "outcomes enumerated of an infinite distribution (the rest is residual mass)");
@@ -56,9 +119,7 @@ Setup resolve_setup(const po::variables_map& vm) {
                      std::to_string(s.robots));
   }
   spec.robots = s.robots;
-  for (const char* p : {"u", "weights", "outcomes", "candidates"}) {
-    if (vm.count(p)) spec.params[p] = vm[p].as<std::string>();
-  }
+  spec.params = given_parameters(vm, spec.name);
   s.algorithm = make_algorithm(spec);
   s.model = s.algorithm->requirements().defaults;
   if (vm.count("dimension")) {

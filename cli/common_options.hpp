@@ -16,14 +16,18 @@ namespace ascat::cli {
 
 namespace po = boost::program_options;
 
-/// --algorithm, --u, --weights, --outcomes, --robots, --max-outcomes.
+/// --algorithm, one option per parameter that an algorithm of the catalogue
+/// declares (--u, --weights, --candidates, --outcomes, ...: one for a name
+/// that several declare), --robots, --max-outcomes.
 void add_algorithm_options(po::options_description& d);
 /// --dimension, --vision, --multiplicity, --moves, --min-move.
 void add_model_options(po::options_description& d);
 
 /// The algorithm with its model: the algorithm's own setting, overridden by
-/// the options given; throws InputError for fewer sensors than it needs or
-/// the wrong dimension.
+/// the options given; throws InputError for a parameter option the chosen
+/// algorithm does not take (naming the option and the algorithm), for the
+/// errors of make_algorithm(), for fewer sensors than it needs or the wrong
+/// dimension.
 struct Setup {
   std::unique_ptr<Algorithm> algorithm;
   Model model;

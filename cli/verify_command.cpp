@@ -1,5 +1,6 @@
-// `ascat verify FILE`: re-checks an `ascat-witness/1` certificate from
-// scratch (engine/certificate_check.hpp; docs/certificates.md).  Prints
+// `ascat verify FILE`: reads an `ascat-witness/1` certificate
+// (engine/certificate.hpp) and re-checks it from scratch
+// (engine/certificate_check.hpp; docs/certificates.md).  Prints
 // `VALID` (exit 0) or `INVALID: reason` (exit 1); a malformed or unreadable
 // file is an InputError (exit 2, in main()).  Ctrl-C stops it within about
 // a second: "interrupted", exit 130.
@@ -19,12 +20,13 @@ namespace ascat::cli {
 
 namespace {
 
-// Ctrl-C sets this flag, which the reader and the checker poll between
-// steps (json_io.hpp, CheckOptions::interrupt): they stop by throwing
-// Interrupted, and run_verify reports it.  Reading the file itself does not
-// poll (a read of hundreds of megabytes takes seconds on a loaded machine),
-// so the handler also arms a one-second alarm whose handler ends the
-// process with the same message and status if the normal path has not.
+// Ctrl-C sets this flag, which the readers and the checker poll between
+// steps (parse_json(), certificate_from_json(), CheckOptions::interrupt):
+// they stop by throwing Interrupted, and run_verify reports it.  Reading the
+// file itself does not poll (a read of hundreds of megabytes takes seconds
+// on a loaded machine), so the handler also arms a one-second alarm whose
+// handler ends the process with the same message and status if the normal
+// path has not.
 // Both handlers use only async-signal-safe calls (atomics, signal, alarm,
 // write, _exit).  SIGINT gets its default action back, so that a second
 // Ctrl-C ends the process at once.
@@ -81,22 +83,28 @@ int run_verify(const std::vector<std::string>& args) {
   g_verify_interrupted.store(false);
   g_verify_reported.store(false);
   const SigintGuard guard;
-  // The document is held by pointer so that an interrupted run can skip
-  // freeing it: releasing millions of JSON values could take longer than
-  // the check took to stop.
+  // The document and the certificate are held by pointer so that an
+  // interrupted run can skip freeing them: releasing millions of values
+  // could take longer than the check took to stop.  The document goes as
+  // soon as it is read: the check needs the certificate only.
   std::unique_ptr<Json> doc;
+  std::unique_ptr<Certificate> certificate;
   CheckResult r;
   try {
     doc = std::make_unique<Json>(read_json_file(path, "certificate", &g_verify_interrupted));
     CheckOptions options;
     options.interrupt = &g_verify_interrupted;
     try {
-      r = check_certificate(*doc, options);
+      certificate = std::make_unique<Certificate>(certificate_from_json(*doc, &g_verify_interrupted));
+      doc.reset();
+      r = check_certificate(*certificate, options);
     } catch (const InputError& e) {
       throw InputError(path + ": " + e.what());
     }
   } catch (const Interrupted&) {
-    (void)doc.release();  // deliberately not freed: the process ends now
+    // Deliberately not freed: the process ends now.
+    (void)doc.release();
+    (void)certificate.release();
     if (!g_verify_reported.exchange(true)) std::cerr << kInterrupted << std::flush;
     return 130;
   }

@@ -1,8 +1,9 @@
-// The certificate checker (docs/certificates.md, "What a valid certificate establishes").  The
-// document is first read completely into plain structures, so that any
-// malformed field throws InputError (exit 2) before a semantic verdict is
-// reached; then the seven points and the scale rule are checked in a fixed
-// order, and the first failure is the reason (exit 1).
+// The certificate checker (docs/certificates.md, "What a valid certificate establishes").  It
+// works on a Certificate that certificate_from_json() (engine/certificate.hpp)
+// has read completely, so that any malformed field has thrown InputError
+// (exit 2) before a semantic verdict is reached; the seven points and the
+// scale rule are checked in a fixed order, and the first failure is the
+// reason (exit 1).
 //
 // Order of the semantic checks (the first failure wins):
 //   the algorithm runs in the model; configurations fit the model;
@@ -17,119 +18,20 @@
 
 #include "algorithms/algorithm.hpp"
 #include "engine/model_rules.hpp"
+#include "engine/strong_components.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/rational_sqrt.hpp"
 #include "geometry/text_io.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/strong_components.hpp>
-
 #include <algorithm>
 #include <deque>
-#include <limits>
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 
 namespace ascat {
 
 namespace {
-
-constexpr const char* kFormat = "ascat-witness/1";
-
-// ---------------------------------------------------------------------------
-// The document, read.
-
-struct Next {
-  long long state = 0;
-  Similarity map;
-};
-
-struct ListedOutcome {
-  Rational probability;
-  Point destination;
-  Next next;
-};
-
-enum class Kind { compute, move };
-
-struct Action {
-  Kind kind = Kind::compute;
-  int robot = 0;
-  Frame frame;                          // compute
-  std::vector<ListedOutcome> outcomes;  // compute
-  Point to;                             // move
-  Interrupt interrupt = Interrupt::no;  // move
-  Next next;                            // move
-};
-
-struct PrefixStep {
-  Kind kind = Kind::compute;
-  int robot = 0;
-  Frame frame;         // compute
-  Rational probability;  // compute
-  Point destination;   // compute
-  Point to;            // move
-  Interrupt interrupt = Interrupt::no;  // move
-};
-
-struct ListedState {
-  long long id = 0;
-  Configuration robots;
-};
-
-struct StrategyEntry {
-  long long state = 0;
-  std::vector<Action> actions;
-};
-
-struct Document {
-  Model model;
-  int robots = 0;
-  AlgorithmSpec spec;
-  Configuration initial;
-  std::vector<PrefixStep> prefix;
-  Next entry;
-  std::vector<ListedState> states;
-  std::vector<StrategyEntry> strategy;
-};
-
-const Json& field(const Json& j, const char* name, const std::string& where) {
-  if (!j.is_object()) throw InputError(where + ": expected an object, got " + describe_json(j));
-  if (!j.contains(name)) throw InputError(where + ": missing field '" + name + "'");
-  return j.at(name);
-}
-
-const Json& array_field(const Json& j, const char* name, const std::string& where) {
-  const Json& a = field(j, name, where);
-  if (!a.is_array()) throw InputError(where + "." + name + ": expected an array, got " + describe_json(a));
-  return a;
-}
-
-std::string at(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
-
-/// State ids (and the references to them) are integers from 0 to 2^53 - 1:
-/// every JSON reader, including those that hold numbers as doubles, reads
-/// them exactly.
-constexpr std::int64_t kMaxStateId = (std::int64_t{1} << 53) - 1;
-
-long long state_id_from_json(const Json& j, const std::string& where) {
-  return integer_from_json(j, where, 0, kMaxStateId);
-}
-
-/// A robot index: 0 to model.robots - 1.
-int robot_index_from_json(const Json& j, int robots, const std::string& where) {
-  return static_cast<int>(integer_from_json(j, where, 0, robots - 1));
-}
-
-Kind kind_from_json(const Json& j, const std::string& where) {
-  if (!j.is_string()) throw InputError(where + ": expected \"compute\" or \"move\", got " + describe_json(j));
-  const std::string& k = j.get_ref<const std::string&>();
-  if (k == "compute") return Kind::compute;
-  if (k == "move") return Kind::move;
-  throw InputError(where + ": unknown kind '" + excerpt(k) + "' (expected \"compute\" or \"move\")");
-}
 
 /// Polls the interrupt flag: a relaxed load per call, which costs nothing
 /// next to the exact arithmetic between two calls.
@@ -137,122 +39,9 @@ void poll(const CheckOptions& o) {
   if (o.interrupt != nullptr && o.interrupt->load(std::memory_order_relaxed)) throw Interrupted();
 }
 
-Next next_from_json(const Json& j, const std::string& where) {
-  Next n;
-  n.state = state_id_from_json(field(j, "state", where), where + ".state");
-  n.map = similarity_from_json(field(j, "map", where), where + ".map");
-  return n;
-}
-
-Configuration robots_from_json(const Json& j, int robots, const std::string& where) {
-  Configuration c = configuration_from_json(j, where);
-  if (static_cast<long long>(c.size()) != robots) {
-    throw InputError(where + ": " + std::to_string(c.size()) + " robots, but model.robots is " +
-                     std::to_string(robots));
-  }
-  return c;
-}
-
-Action action_from_json(const Json& j, int robots, const std::string& where, const CheckOptions& opt) {
-  Action a;
-  a.kind = kind_from_json(field(j, "kind", where), where + ".kind");
-  a.robot = robot_index_from_json(field(j, "robot", where), robots, where + ".robot");
-  if (a.kind == Kind::compute) {
-    a.frame = frame_from_json(field(j, "frame", where), where + ".frame");
-    const Json& outs = array_field(j, "outcomes", where);
-    for (std::size_t i = 0; i < outs.size(); ++i) {
-      poll(opt);
-      const std::string w = at(where + ".outcomes", i);
-      ListedOutcome o;
-      o.probability = rational_from_json(field(outs[i], "probability", w), w + ".probability");
-      o.destination = point_from_json(field(outs[i], "destination", w), w + ".destination");
-      o.next = next_from_json(field(outs[i], "next", w), w + ".next");
-      // "coins" is informational: checkers ignore it (docs/certificates.md).
-      a.outcomes.push_back(std::move(o));
-    }
-  } else {
-    a.to = point_from_json(field(j, "to", where), where + ".to");
-    a.interrupt = boolean_from_json(field(j, "interrupt", where), where + ".interrupt") ? Interrupt::yes
-                                                                                         : Interrupt::no;
-    a.next = next_from_json(field(j, "next", where), where + ".next");
-  }
-  return a;
-}
-
-PrefixStep step_from_json(const Json& j, int robots, const std::string& where) {
-  PrefixStep s;
-  s.kind = kind_from_json(field(j, "kind", where), where + ".kind");
-  s.robot = robot_index_from_json(field(j, "robot", where), robots, where + ".robot");
-  if (s.kind == Kind::compute) {
-    s.frame = frame_from_json(field(j, "frame", where), where + ".frame");
-    const Json& o = field(j, "outcome", where);
-    const std::string w = where + ".outcome";
-    s.probability = rational_from_json(field(o, "probability", w), w + ".probability");
-    s.destination = point_from_json(field(o, "destination", w), w + ".destination");
-  } else {
-    s.to = point_from_json(field(j, "to", where), where + ".to");
-    s.interrupt = boolean_from_json(field(j, "interrupt", where), where + ".interrupt") ? Interrupt::yes
-                                                                                         : Interrupt::no;
-  }
-  return s;
-}
-
-/// Reads `doc` into `d` (which the caller owns, so that an interrupted read
-/// can leave it unfreed).
-void read_document(const Json& doc, const CheckOptions& opt, Document& d) {
-  if (!doc.is_object()) throw InputError("certificate: expected a JSON object, got " + describe_json(doc));
-  const Json& format = field(doc, "format", "certificate");
-  if (!format.is_string() || format.get_ref<const std::string&>() != kFormat) {
-    throw InputError(std::string("format: expected \"") + kFormat + "\", got " + describe_json(format));
-  }
-  d.model = model_from_json(field(doc, "model", "certificate"), d.robots, "model");
-
-  const Json& alg = field(doc, "algorithm", "certificate");
-  const Json& name = field(alg, "name", "algorithm");
-  if (!name.is_string()) throw InputError("algorithm.name: expected a string, got " + describe_json(name));
-  d.spec.name = name.get<std::string>();
-  const Json& params = field(alg, "params", "algorithm");
-  if (!params.is_object()) {
-    throw InputError("algorithm.params: expected an object of strings, got " + describe_json(params));
-  }
-  for (const auto& [k, v] : params.items()) {
-    if (!v.is_string()) throw InputError("algorithm.params." + excerpt(k) + ": expected a string, got " + describe_json(v));
-    d.spec.params[k] = v.get<std::string>();
-  }
-  d.spec.robots = d.robots;
-
-  d.initial = robots_from_json(field(doc, "initial", "certificate"), d.robots, "initial");
-
-  const Json& prefix = array_field(doc, "prefix", "certificate");
-  for (std::size_t i = 0; i < prefix.size(); ++i) {
-    poll(opt);
-    d.prefix.push_back(step_from_json(prefix[i], d.robots, at("prefix", i)));
-  }
-
-  d.entry = next_from_json(field(doc, "entry", "certificate"), "entry");
-
-  const Json& states = array_field(doc, "states", "certificate");
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    const std::string w = at("states", i);
-    poll(opt);
-    ListedState s;
-    s.id = state_id_from_json(field(states[i], "id", w), w + ".id");
-    s.robots = robots_from_json(field(states[i], "robots", w), d.robots, w + ".robots");
-    d.states.push_back(std::move(s));
-  }
-
-  const Json& strategy = array_field(doc, "strategy", "certificate");
-  for (std::size_t i = 0; i < strategy.size(); ++i) {
-    const std::string w = at("strategy", i);
-    StrategyEntry e;
-    e.state = state_id_from_json(field(strategy[i], "state", w), w + ".state");
-    const Json& actions = array_field(strategy[i], "actions", w);
-    for (std::size_t k = 0; k < actions.size(); ++k) {
-      poll(opt);
-      e.actions.push_back(action_from_json(actions[k], d.robots, at(w + ".actions", k), opt));
-    }
-    d.strategy.push_back(std::move(e));
-  }
+/// "state 2, action 1 (compute, robot 1)" or "prefix step 0 (move, robot 1)".
+std::string step_label(const std::string& what, bool compute, int robot) {
+  return what + " (" + (compute ? "compute" : "move") + ", robot " + std::to_string(robot) + ")";
 }
 
 // ---------------------------------------------------------------------------
@@ -320,7 +109,7 @@ struct Edge {
 
 class Checker {
 public:
-  Checker(const Document& d, const CheckOptions& o) : d_(d), opt_(o) {}
+  Checker(const Certificate& c, const CheckOptions& o) : d_(c), opt_(o) {}
 
   CheckResult run() {
     CheckResult r;
@@ -328,7 +117,7 @@ public:
     for (const StrategyEntry& e : d_.strategy) r.actions += e.actions.size();
     // Unknown algorithms and parameters are malformed documents: make_algorithm
     // throws InputError, which propagates.
-    alg_ = make_algorithm(d_.spec);
+    alg_ = make_algorithm(d_.algorithm);
     try {
       check_algorithm_and_configurations();
       check_index();
@@ -397,7 +186,7 @@ private:
   // -- successor onto listed state (points 2 and 3) -------------------------
   /// Index of the state `n` names, after checking that `n.map` sends
   /// `successor` exactly onto it.
-  std::size_t check_next(const Configuration& successor, const Next& n, const std::string& label,
+  std::size_t check_next(const Configuration& successor, const StateRef& n, const std::string& label,
                          const char* what = "map") {
     const auto it = index_.find(n.state);
     if (it == index_.end()) {
@@ -420,21 +209,19 @@ private:
     Configuration c = d_.initial;
     for (std::size_t i = 0; i < d_.prefix.size(); ++i) {
       poll(opt_);
-      const PrefixStep& s = d_.prefix[i];
-      const std::string label = "prefix step " + std::to_string(i) + " (" +
-                                (s.kind == Kind::compute ? "compute" : "move") + ", robot " +
-                                std::to_string(s.robot) + ")";
-      if (s.kind == Kind::compute) {
-        const LookCompute lc{s.robot, s.frame};
+      if (const auto* pc = std::get_if<PrefixCompute>(&d_.prefix[i])) {
+        const LookCompute& lc = pc->step;
+        const std::string label = step_label("prefix step " + std::to_string(i), true, lc.robot);
         if (auto e = check_look_compute(c, d_.model, lc)) fail(label + ": " + *e);
-        if (auto e = check_destination(d_.model, s.destination)) fail(label + ": " + *e);
-        if (sgn(s.probability) <= 0) {
-          fail(label + ": outcome probability " + shown(s.probability) + " is not positive");
+        if (auto e = check_destination(d_.model, pc->outcome.destination)) fail(label + ": " + *e);
+        if (sgn(pc->outcome.probability) <= 0) {
+          fail(label + ": outcome probability " + shown(pc->outcome.probability) + " is not positive");
         }
-        check_prefix_outcome(view_of(c, d_.model, s.robot, s.frame), s, label);
-        apply_look_compute(c, lc, s.destination);
+        check_prefix_outcome(view_of(c, d_.model, lc.robot, lc.frame), pc->outcome, label);
+        apply_look_compute(c, lc, pc->outcome.destination);
       } else {
-        const MoveStep ms{s.robot, s.to, s.interrupt};
+        const MoveStep& ms = std::get<MoveStep>(d_.prefix[i]);
+        const std::string label = step_label("prefix step " + std::to_string(i), false, ms.robot);
         // Prefix steps are concrete: min_move applies as it stands.
         if (auto e = check_move(c, d_.model, ms)) fail(label + ": " + *e);
         apply_move(c, ms);
@@ -444,7 +231,7 @@ private:
   }
 
   /// Point 7: the outcome is one of the algorithm's, with its probability.
-  void check_prefix_outcome(const View& view, const PrefixStep& s, const std::string& label) {
+  void check_prefix_outcome(const View& view, const DrawnOutcome& s, const std::string& label) {
     std::vector<std::size_t> rounds;
     for (std::size_t n : {std::size_t{64}, std::size_t{512}}) {
       if (n < opt_.max_prefix_outcomes) rounds.push_back(n);
@@ -498,44 +285,63 @@ private:
     no_delta.min_move = 0;
     for (std::size_t si = 0; si < d_.states.size(); ++si) {
       const ListedState& st = d_.states[si];
-      const Configuration& c = st.robots;
-      const std::vector<Action>& actions = entries_[si]->actions;
+      const std::vector<ListedAction>& actions = entries_[si]->actions;
       for (std::size_t ai = 0; ai < actions.size(); ++ai) {
         poll(opt_);
-        const Action& a = actions[ai];
-        const std::string label = "state " + std::to_string(st.id) + ", action " + std::to_string(ai) + " (" +
-                                  (a.kind == Kind::compute ? "compute" : "move") + ", robot " +
-                                  std::to_string(a.robot) + ")";
-        if (a.kind == Kind::compute) {
-          check_compute(c, a, label);
-          computes_.insert(a.robot);
-          const LookCompute lc{a.robot, a.frame};
-          for (std::size_t oi = 0; oi < a.outcomes.size(); ++oi) {
-            poll(opt_);
-            Configuration succ = c;
-            apply_look_compute(succ, lc, a.outcomes[oi].destination);
-            const std::string ol = label + ", outcome " + std::to_string(oi);
-            const std::size_t t = check_next(succ, a.outcomes[oi].next, ol);
-            edges_.push_back({si, t, a.outcomes[oi].next.map.scale2(), ol});
-          }
+        const std::string what = "state " + std::to_string(st.id) + ", action " + std::to_string(ai);
+        if (const auto* ca = std::get_if<ComputeAction>(&actions[ai])) {
+          check_compute_successors(si, *ca, step_label(what, true, ca->step.robot));
         } else {
-          const MoveStep ms{a.robot, a.to, a.interrupt};
-          if (auto e = check_move(c, no_delta, ms)) fail(label + ": " + *e);
-          Configuration succ = c;
-          apply_move(succ, ms);
-          const std::size_t t = check_next(succ, a.next, label);
-          edges_.push_back({si, t, a.next.map.scale2(), label});
-          moves_.push_back({si, &a, label});
+          const MoveAction& ma = std::get<MoveAction>(actions[ai]);
+          const std::string label = step_label(what, false, ma.step.robot);
+          if (auto e = check_move(st.robots, no_delta, ma.step)) fail(label + ": " + *e);
+          Configuration succ = st.robots;
+          apply_move(succ, ma.step);
+          add_edge(si, check_next(succ, ma.next, label), ma.next.map, label);
+          moves_.push_back({si, &ma.step, label});
         }
+        graph_.end_action();
       }
+      graph_.end_vertex();
     }
+  }
+
+  /// A compute of listed state `si`: point 1, then every outcome's successor
+  /// (points 2 and 3).
+  void check_compute_successors(std::size_t si, const ComputeAction& a, const std::string& label) {
+    const Configuration& c = d_.states[si].robots;
+    check_compute(c, a, label);
+    computes_.insert(a.step.robot);
+    for (std::size_t oi = 0; oi < a.outcomes.size(); ++oi) {
+      poll(opt_);
+      Configuration succ = c;
+      apply_look_compute(succ, a.step, a.outcomes[oi].destination);
+      const std::string ol = label + ", outcome " + std::to_string(oi);
+      add_edge(si, check_next(succ, a.outcomes[oi].next, ol), a.outcomes[oi].next.map, ol);
+    }
+  }
+
+  /// A transition of the listed graph, as the current action's next target.
+  void add_edge(std::size_t from, std::size_t to, const Similarity& map, const std::string& label) {
+    graph_.add_target(static_cast<std::uint32_t>(to));
+    edges_.push_back({from, to, map.scale2(), label});
   }
 
   /// Point 1 for a compute: legal, and the outcomes are exactly one of the
   /// algorithm's (finite, exact) distributions for the view.
-  void check_compute(const Configuration& c, const Action& a, const std::string& label) {
-    const LookCompute lc{a.robot, a.frame};
-    if (auto e = check_look_compute(c, d_.model, lc)) fail(label + ": " + *e);
+  void check_compute(const Configuration& c, const ComputeAction& a, const std::string& label) {
+    if (auto e = check_look_compute(c, d_.model, a.step)) fail(label + ": " + *e);
+    const std::vector<std::size_t> order = check_listing(a, label);
+    match_distribution(view_of(c, d_.model, a.step.robot, a.step.frame), a, order, label);
+  }
+
+  /// What a listing must be whatever the algorithm: outcomes with positive
+  /// probabilities summing to 1 and distinct destinations that fit the
+  /// model.  Returns the outcome indices sorted by destination (ties by
+  /// index): equal destinations become neighbours, and matching a
+  /// distribution is a lookup in a sorted list, so that a compute with n
+  /// outcomes costs O(n log n) comparisons, not n^2.
+  std::vector<std::size_t> check_listing(const ComputeAction& a, const std::string& label) {
     if (a.outcomes.empty()) fail(label + ": lists no outcome");
     const std::size_t n = a.outcomes.size();
     Rational sum(0);
@@ -548,10 +354,6 @@ private:
       }
       sum += o.probability;
     }
-    // The listed outcomes sorted by destination (ties by index): equal
-    // destinations become neighbours, and matching a distribution is a
-    // lookup in a sorted list, so that a compute with n outcomes costs
-    // O(n log n) comparisons, not n^2.
     std::vector<std::size_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
@@ -560,36 +362,34 @@ private:
       return p < q || (p == q && x < y);
     });
     poll(opt_);
-    {
-      // Report the pair a scan in document order meets first: the smallest
-      // index that repeats an earlier destination, with that earlier one.
-      std::optional<std::pair<std::size_t, std::size_t>> dup;
-      for (std::size_t k = 1; k < n; ++k) {
-        if (a.outcomes[order[k]].destination != a.outcomes[order[k - 1]].destination) continue;
-        // k - 1 starts a group of equal destinations (in index order); only
-        // its second member can be the smallest repeat.
-        const std::pair<std::size_t, std::size_t> pair{order[k - 1], order[k]};
-        if (!dup || pair.second < dup->second) dup = pair;
-        while (k + 1 < n && a.outcomes[order[k + 1]].destination == a.outcomes[order[k]].destination) ++k;
-      }
-      if (dup) {
-        fail(label + ": outcomes " + std::to_string(dup->first) + " and " + std::to_string(dup->second) +
-             " have the same destination " + shown(a.outcomes[dup->second].destination) +
-             " (equal destinations must be merged)");
-      }
+    // Report the pair a scan in document order meets first: the smallest
+    // index that repeats an earlier destination, with that earlier one.
+    std::optional<std::pair<std::size_t, std::size_t>> dup;
+    for (std::size_t k = 1; k < n; ++k) {
+      if (a.outcomes[order[k]].destination != a.outcomes[order[k - 1]].destination) continue;
+      // k - 1 starts a group of equal destinations (in index order); only
+      // its second member can be the smallest repeat.
+      const std::pair<std::size_t, std::size_t> pair{order[k - 1], order[k]};
+      if (!dup || pair.second < dup->second) dup = pair;
+      while (k + 1 < n && a.outcomes[order[k + 1]].destination == a.outcomes[order[k]].destination) ++k;
+    }
+    if (dup) {
+      fail(label + ": outcomes " + std::to_string(dup->first) + " and " + std::to_string(dup->second) +
+           " have the same destination " + shown(a.outcomes[dup->second].destination) +
+           " (equal destinations must be merged)");
     }
     if (sum != 1) {
       fail(label + ": outcome probabilities sum to " + shown(sum) +
            ", not 1 (the whole distribution must be listed)");
     }
-    // The listed probability of `destination`, if it is listed.
-    const auto listed_probability = [&](const Point& destination) -> const Rational* {
-      const auto it = std::lower_bound(order.begin(), order.end(), destination,
-                                       [&](std::size_t x, const Point& d) { return a.outcomes[x].destination < d; });
-      if (it == order.end() || a.outcomes[*it].destination != destination) return nullptr;
-      return &a.outcomes[*it].probability;
-    };
-    const View view = view_of(c, d_.model, a.robot, a.frame);
+    return order;
+  }
+
+  /// The listing (sorted by `order`, check_listing()) is exactly one of the
+  /// algorithm's distributions for `view`, or the compute fails.
+  void match_distribution(const View& view, const ComputeAction& a, const std::vector<std::size_t>& order,
+                          const std::string& label) {
+    const std::size_t n = a.outcomes.size();
     // Scheduler-resolved points (dp09): the algorithm judges the listed
     // destinations itself.
     std::vector<Distribution> suggested;
@@ -617,39 +417,56 @@ private:
       for (const Distribution& alt : alts) {
         if (!alt.exact) continue;
         if (sgn(alt.residual) == 0) {
-          if (alt.outcomes.size() != n) continue;
-          // Both lists sorted by destination and compared element by
-          // element: equal exactly when the two sets of (destination,
-          // probability) pairs are equal, without relying on the algorithm's
-          // destinations being distinct (the listed ones are).
-          std::vector<std::size_t> theirs(n);
-          for (std::size_t i = 0; i < n; ++i) theirs[i] = i;
-          std::sort(theirs.begin(), theirs.end(), [&](std::size_t x, std::size_t y) {
-            return alt.outcomes[x].destination < alt.outcomes[y].destination;
-          });
-          bool same = true;
-          for (std::size_t k = 0; k < n && same; ++k) {
-            const Outcome& o = alt.outcomes[theirs[k]];
-            const ListedOutcome& l = a.outcomes[order[k]];
-            same = o.destination == l.destination && o.probability == l.probability;
-          }
-          if (same) return;
-          continue;
+          if (same_as_listing(alt, a, order)) return;
+        } else if (round < want) {
+          alive = alive || agrees_with_listing(alt, a, order);
         }
-        if (round >= want) continue;
-        bool agrees = true;
-        for (const Outcome& o : alt.outcomes) {
-          const Rational* p = listed_probability(o.destination);
-          if (p == nullptr || *p != o.probability) {
-            agrees = false;
-            break;
-          }
-        }
-        alive = alive || agrees;
       }
       if (!alive || round >= want) break;
       round = std::min(want, round * 8);
     }
+    fail_unmatched(alts, round >= want ? round : 0, a, label);
+  }
+
+  /// Whether the whole distribution `alt` has exactly the listed (destination,
+  /// probability) pairs.  Both lists are sorted by destination and compared
+  /// element by element, without relying on the algorithm's destinations
+  /// being distinct (the listed ones are).
+  static bool same_as_listing(const Distribution& alt, const ComputeAction& a, const std::vector<std::size_t>& order) {
+    const std::size_t n = a.outcomes.size();
+    if (alt.outcomes.size() != n) return false;
+    std::vector<std::size_t> theirs(n);
+    for (std::size_t i = 0; i < n; ++i) theirs[i] = i;
+    std::sort(theirs.begin(), theirs.end(), [&](std::size_t x, std::size_t y) {
+      return alt.outcomes[x].destination < alt.outcomes[y].destination;
+    });
+    for (std::size_t k = 0; k < n; ++k) {
+      const Outcome& o = alt.outcomes[theirs[k]];
+      const ListedOutcome& l = a.outcomes[order[k]];
+      if (o.destination != l.destination || o.probability != l.probability) return false;
+    }
+    return true;
+  }
+
+  /// Whether every outcome of the truncated distribution `alt` is listed
+  /// with its probability (a lookup in the sorted listing).
+  static bool agrees_with_listing(const Distribution& alt, const ComputeAction& a,
+                                  const std::vector<std::size_t>& order) {
+    for (const Outcome& o : alt.outcomes) {
+      const auto it = std::lower_bound(order.begin(), order.end(), o.destination, [&](std::size_t x, const Point& d) {
+        return a.outcomes[x].destination < d;
+      });
+      if (it == order.end() || a.outcomes[*it].destination != o.destination) return false;
+      if (a.outcomes[*it].probability != o.probability) return false;
+    }
+    return true;
+  }
+
+  /// Why no alternative matched; `expanded` is the number of outcomes the
+  /// last round asked for when it asked for the whole listing and one more,
+  /// else 0.
+  [[noreturn]] void fail_unmatched(const std::vector<Distribution>& alts, std::size_t expanded,
+                                   const ComputeAction& a, const std::string& label) {
     bool all_truncated = !alts.empty();
     bool inexact = false;
     for (const Distribution& alt : alts) {
@@ -657,9 +474,9 @@ private:
       if (!alt.exact) inexact = true;
     }
     if (alts.empty()) fail(label + ": the algorithm offers no distribution for this view");
-    if (all_truncated && round >= want) {
+    if (all_truncated && expanded > 0) {
       fail(label + ": the algorithm's distribution for this view is infinite (residual mass " +
-           shown(alts.front().residual) + " after " + std::to_string(round) +
+           shown(alts.front().residual) + " after " + std::to_string(expanded) +
            " outcomes): it can never be listed whole");
     }
     if (inexact) {
@@ -674,22 +491,14 @@ private:
 
   // -- point 4 ---------------------------------------------------------------
   void check_strongly_connected() {
-    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
     const std::size_t n = d_.states.size();
-    out_.assign(n, {});
-    in_.assign(n, {});
-    for (std::size_t i = 0; i < edges_.size(); ++i) {
-      out_[edges_[i].from].push_back(i);
-      in_[edges_[i].to].push_back(i);
-    }
-    Graph g(n);
-    for (const Edge& e : edges_) boost::add_edge(e.from, e.to, g);
-    std::vector<int> component(n);
-    const int count = boost::strong_components(
-        g, boost::make_iterator_property_map(component.begin(), boost::get(boost::vertex_index, g)));
+    std::vector<std::uint32_t> component(n);
+    const std::uint32_t count = strong_components(graph_.view(), component);
     if (count == 1) return;
     // Name a witness pair: a state that the entry state does not reach, or
     // one that does not reach the entry state.
+    in_.assign(n, {});
+    for (std::size_t i = 0; i < edges_.size(); ++i) in_[edges_[i].to].push_back(i);
     const std::vector<bool> fwd = reach(entry_, false), bwd = reach(entry_, true);
     const std::string e = std::to_string(d_.states[entry_].id);
     for (std::size_t i = 0; i < n; ++i) {
@@ -705,24 +514,33 @@ private:
     fail("not strongly connected (" + std::to_string(count) + " strongly connected components)");
   }
 
+  /// The states that `from` reaches (`backwards`: that reach `from`; needs in_).
   std::vector<bool> reach(std::size_t from, bool backwards) const {
     std::vector<bool> seen(d_.states.size(), false);
     std::deque<std::size_t> todo{from};
     seen[from] = true;
+    const auto visit = [&](std::size_t b) {
+      if (!seen[b]) {
+        seen[b] = true;
+        todo.push_back(b);
+      }
+    };
     while (!todo.empty()) {
       poll(opt_);
       const std::size_t u = todo.front();
       todo.pop_front();
-      for (std::size_t ei : (backwards ? in_ : out_)[u]) {
-        const std::size_t b = backwards ? edges_[ei].from : edges_[ei].to;
-        if (!seen[b]) {
-          seen[b] = true;
-          todo.push_back(b);
-        }
+      if (backwards) {
+        for (std::size_t ei : in_[u]) visit(edges_[ei].from);
+      } else {
+        for (std::size_t ei = first_edge(u); ei < first_edge(u + 1); ++ei) visit(edges_[ei].to);
       }
     }
     return seen;
   }
+
+  /// The transitions out of listed state u are edges_[first_edge(u)] ..
+  /// edges_[first_edge(u + 1) - 1]: the targets of its actions in graph_.
+  std::size_t first_edge(std::size_t u) const { return graph_.target_begin[graph_.action_begin[u]]; }
 
   // -- point 5 ---------------------------------------------------------------
   void check_collision() {
@@ -769,7 +587,7 @@ private:
       poll(opt_);
       const std::size_t u = todo.front();
       todo.pop_front();
-      for (std::size_t ei : out_[u]) {
+      for (std::size_t ei = first_edge(u); ei < first_edge(u + 1); ++ei) {
         const Edge& e = edges_[ei];
         const Rational s = *p.sigma[u] * e.scale2;
         if (!p.sigma[e.to]) {
@@ -795,7 +613,7 @@ private:
       poll(opt_);
       const std::size_t u = todo.front();
       todo.pop_front();
-      for (std::size_t ei : out_[u]) {
+      for (std::size_t ei = first_edge(u); ei < first_edge(u + 1); ++ei) {
         const Edge& e = edges_[ei];
         if (!prod[e.to]) {
           prod[e.to] = *prod[u] * e.scale2;
@@ -841,12 +659,12 @@ private:
     const Rational d2 = d_.model.min_move * d_.model.min_move;
     for (const MoveRef& m : moves_) {
       poll(opt_);
-      const Robot& rb = d_.states[m.state].robots[static_cast<std::size_t>(m.action->robot)];
-      if (m.action->to == rb.d) continue;
-      const Rational len2 = dist2(rb.l, m.action->to);
+      const Robot& rb = d_.states[m.state].robots[static_cast<std::size_t>(m.step->robot)];
+      if (m.step->to == rb.d) continue;
+      const Rational len2 = dist2(rb.l, m.step->to);
       const Rational& sigma = *pe.sigma[m.state];
       if (len2 < d2 * sigma) {
-        fail(m.label + ": robot " + std::to_string(m.action->robot) + " moves less than min_move " +
+        fail(m.label + ": robot " + std::to_string(m.step->robot) + " moves less than min_move " +
              shown(d_.model.min_move) +
              " in concrete units without reaching its destination (squared length " + shown(len2) +
              " in state coordinates, state scale^2 " + shown(sigma) + ", so " +
@@ -859,40 +677,36 @@ private:
 
   struct MoveRef {
     std::size_t state;
-    const Action* action;
+    const MoveStep* step;
     std::string label;
   };
 
-  const Document& d_;
+  const Certificate& d_;
   const CheckOptions& opt_;
   std::unique_ptr<Algorithm> alg_;
-  std::map<long long, std::size_t> index_;
+  std::map<std::uint64_t, std::size_t> index_;
   std::vector<const StrategyEntry*> entries_;
   std::size_t entry_ = 0;
   std::size_t collision_ = 0;
   std::set<int> computes_;
   std::vector<Edge> edges_;
-  std::vector<std::vector<std::size_t>> out_;  // edge indices by source state
-  std::vector<std::vector<std::size_t>> in_;   // edge indices by target state
+  ActionGraph graph_;                          // the listed states, actions and successors
+  std::vector<std::vector<std::size_t>> in_;  // edge indices by target state, once needed
   std::vector<MoveRef> moves_;
   std::vector<std::string> notes_;
 };
 
 }  // namespace
 
-CheckResult check_certificate(const Json& doc, const CheckOptions& options) {
-  auto d = std::make_unique<Document>();
-  std::unique_ptr<Checker> checker;
+CheckResult check_certificate(const Certificate& certificate, const CheckOptions& options) {
+  auto checker = std::make_unique<Checker>(certificate, options);
   try {
-    read_document(doc, options, *d);
-    checker = std::make_unique<Checker>(*d, options);
     return checker->run();
   } catch (const Interrupted&) {
     // Ctrl-C: the caller is about to exit.  Freeing the structures of a
     // certificate with millions of values takes seconds, longer than the
     // check took to stop, so they are deliberately left to the exit.
     (void)checker.release();
-    (void)d.release();
     throw;
   }
 }

@@ -4,9 +4,10 @@
 /// (docs/certificates.md, "Checking a certificate").  It uses
 /// only the model rules (engine/model_rules.hpp) and the algorithms, never
 /// the explorer: everything a certificate claims is recomputed from scratch
-/// with exact rationals.
+/// with exact rationals.  It reads nothing: `ascat verify` reads the
+/// document with certificate_from_json() (engine/certificate.hpp).
 
-#include "engine/json_io.hpp"
+#include "engine/certificate.hpp"
 
 #include <atomic>
 #include <cstddef>
@@ -51,17 +52,14 @@ struct CheckResult {
   std::size_t actions = 0;  ///< listed actions
 };
 
-/// Re-checks a certificate from scratch: all seven points of the format
-/// (docs/certificates.md)
-/// plus the scale rule for min_move > 0.  Throws InputError naming the
-/// field for a malformed document (missing or mistyped field, bad rational
-/// or point, wrong "format", unknown algorithm or parameter, robot count
-/// different from model.robots, an integer field out of its range: state
-/// ids 0 to 2^53 - 1, robot indices 0 to model.robots - 1); returns
-/// valid = false with a precise reason for a well-formed certificate that
-/// proves nothing.  Reasons quote certificate values only cut short
+/// Re-checks a well-formed certificate from scratch: all seven points of the
+/// format (docs/certificates.md) plus the scale rule for min_move > 0.
+/// Throws InputError for an unknown algorithm or parameter (make_algorithm()),
+/// which is a malformed document like those certificate_from_json() refuses;
+/// returns valid = false with a precise reason for a well-formed certificate
+/// that proves nothing.  Reasons quote certificate values only cut short
 /// (excerpt()).  Costs O(N log N) exact comparisons for a certificate with N
 /// listed outcomes, plus the algorithm's distributions.
-CheckResult check_certificate(const Json& doc, const CheckOptions& options = {});
+CheckResult check_certificate(const Certificate& certificate, const CheckOptions& options = {});
 
 }  // namespace ascat

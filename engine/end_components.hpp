@@ -1,8 +1,8 @@
 #pragma once
 /// \file end_components.hpp
 /// Maximal end components of the explored game, by iterated SCC
-/// decomposition (an iterative Tarjan search over the graph's own arrays),
-/// removing the actions that leave their SCC, as Storm does.  Graph
+/// decomposition (engine/strong_components.hpp, straight on the graph's own
+/// arrays), removing the actions that leave their SCC, as Storm does.  Graph
 /// algorithms only: no numerics.
 
 #include "engine/game_graph.hpp"

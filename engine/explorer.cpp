@@ -5,67 +5,10 @@
 #include "geometry/errors.hpp"
 
 #include <chrono>
-#include <cstdio>
-#include <iostream>
 #include <new>
-#include <set>
-#include <tuple>
 #include <type_traits>
 
 namespace ascat {
-
-ArithmeticPath parse_arithmetic_path(const std::string& s) {
-  if (s == "integer-first") return ArithmeticPath::integer_first;
-  if (s == "exact") return ArithmeticPath::exact_only;
-  throw InputError("unknown --arithmetic '" + s + "' (expected integer-first or exact)");
-}
-
-std::string to_string(ArithmeticPath p) { return p == ArithmeticPath::integer_first ? "integer-first" : "exact"; }
-
-
-bool ExpandedAction::escape() const {
-  if (sgn(action.residual) > 0) return true;
-  for (const auto& t : targets) if (!t) return true;
-  return false;
-}
-
-std::vector<ExpandedAction> Explorer::expand(const Configuration& c,
-                                             const std::function<std::optional<StateId>(const std::string&)>& id_of,
-                                             bool with_maps) const {
-  std::vector<ExpandedAction> out;
-  // Different frames often yield the same action (same robot, same chance
-  // outcomes onto the same states): keep the first, so that the graph has
-  // no parallel copies and the order stays deterministic.
-  using Key = std::tuple<int, bool, std::vector<std::pair<long long, Rational>>, Rational>;
-  std::set<Key> seen;
-  std::vector<GeneratedAction> generated = gen_.actions(c);
-  out.reserve(generated.size());
-  // Successors are encoded as patches of the parent's integers when they
-  // fit, except on the exact path: it is the reference the integer encoder
-  // is checked against, so it must not use it.
-  const std::optional<IntegerConfiguration> ic =
-      path_ == ArithmeticPath::integer_first ? to_integer_configuration(c) : std::nullopt;
-  for (GeneratedAction& a : generated) {
-    poll_stop();
-    ExpandedAction e;
-    std::vector<std::pair<long long, Rational>> key;
-    e.targets.reserve(a.outcomes.size());
-    key.reserve(a.outcomes.size());
-    const int k = robot_of(a.step);
-    for (const GeneratedOutcome& o : a.outcomes) {
-      const std::optional<StateId> id = successor_id(c, ic, k, o.robot, id_of);
-      e.targets.push_back(id);
-      if (with_maps) e.maps.push_back(canonical_form(successor(c, a, o), quotient_).map);
-      key.emplace_back(id ? static_cast<long long>(*id) : -1LL, o.probability);
-    }
-    std::sort(key.begin(), key.end());
-    const bool compute = std::holds_alternative<LookCompute>(a.step);
-    if (!seen.insert(Key{robot_of(a.step), compute, std::move(key), a.residual}).second) continue;
-    e.action = std::move(a);
-    out.push_back(std::move(e));
-  }
-  return out;
-}
 
 template <class V>
 void Explorer::admit_growth(const V& v, std::size_t extra) {
@@ -82,18 +25,17 @@ void Explorer::admit_growth(const V& v, std::size_t extra) {
   }
 }
 
-void Explorer::record(int robot, bool compute, bool truncated, const std::optional<StateId>* targets,
-                      std::size_t count) {
-  admit_growth(graph_.targets, count);
+void Explorer::record(const ActionRecord& a) {
+  admit_growth(graph_.targets, a.count);
   admit_growth(graph_.actions, 1);
   admit_growth(graph_.target_begin, 1);
   ActionInfo info;
-  info.robot = static_cast<std::uint16_t>(robot);
-  info.compute = compute;
-  info.escape = truncated;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (targets[i]) {
-      graph_.targets.push_back(*targets[i]);
+  info.robot = static_cast<std::uint16_t>(a.robot);
+  info.compute = a.compute;
+  info.escape = a.truncated;
+  for (std::size_t i = 0; i < a.count; ++i) {
+    if (a.targets[i]) {
+      graph_.targets.push_back(*a.targets[i]);
     } else {
       info.escape = true;
       ++stats_.dropped;
@@ -101,160 +43,13 @@ void Explorer::record(int robot, bool compute, bool truncated, const std::option
   }
   graph_.actions.push_back(info);
   graph_.target_begin.push_back(graph_.targets.size());
-  stats_.transitions += count;
-  if (truncated) ++stats_.truncated_actions;
-}
-
-std::optional<StateId> Explorer::successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
-                                              const IdOf& id_of, bool* exact) const {
-  const std::size_t kk = 2 * static_cast<std::size_t>(k);
-  encoding_.clear();
-  IntegerEncoding r = IntegerEncoding::overflow;
-  try {
-    successor_.points.resize(c.points.size());
-    if (o.mult == 1) {
-      successor_.den = c.den;
-      std::copy(c.points.begin(), c.points.end(), successor_.points.begin());
-    } else {
-      successor_.den = checked::narrow(checked::mul(c.den, o.mult));
-      for (std::size_t i = 0; i < c.points.size(); ++i) {
-        if (i == kk || i == kk + 1) continue;
-        successor_.points[i] = {checked::narrow(checked::mul(c.points[i].x, o.mult)),
-                                checked::narrow(checked::mul(c.points[i].y, o.mult))};
-      }
-    }
-    successor_.points[kk] = o.l;
-    successor_.points[kk + 1] = o.d;
-    r = encode_canonical(successor_, quotient_, limits_.max_coord_bits, encoding_);
-  } catch (const IntegerOverflow&) {
-  }
-  if (r == IntegerEncoding::within) return id_of(encoding_);
-  if (r == IntegerEncoding::too_large) return std::nullopt;
-  // A value left the integer ranges: the same successor in GMP rationals.
-  if (exact) *exact = true;
-  const mpz_class den = mpz_class(static_cast<long>(c.den)) * static_cast<long>(o.mult);
-  auto value = [&](std::int64_t v) {
-    Rational q(mpz_class(static_cast<long>(v)), den);
-    q.canonicalize();
-    return q;
-  };
-  const Robot robot{Point(value(o.l.x), value(o.l.y)), Point(value(o.d.x), value(o.d.y))};
-  return exact_successor_id(to_configuration(c), k, robot, id_of);
-}
-
-std::optional<StateId> Explorer::exact_successor_id(Configuration c, int k, const Robot& r, const IdOf& id_of) const {
-  c[static_cast<std::size_t>(k)] = r;
-  encoding_.clear();
-  if (encode_canonical(c, quotient_, encoding_) <= limits_.max_coord_bits) return id_of(encoding_);
-  return std::nullopt;
-}
-
-std::optional<StateId> Explorer::successor_id(const Configuration& c, const std::optional<IntegerConfiguration>& ic,
-                                              int k, const Robot& r, const IdOf& id_of) const {
-  if (ic) {
-    // The robot's new l and d over a multiple of the parent's denominator.
-    auto fits = [](const mpz_class& z) { return mpz_sizeinbase(z.get_mpz_t(), 2) < 61; };
-    bool ok = true;
-    mpz_class den(static_cast<long>(ic->den));
-    for (const Rational* v : {&r.l.x, &r.l.y, &r.d.x, &r.d.y}) {
-      if (!fits(v->get_den())) { ok = false; break; }
-      mpz_lcm(den.get_mpz_t(), den.get_mpz_t(), v->get_den_mpz_t());
-    }
-    if (ok && fits(den)) {
-      IntegerOutcome o;
-      o.mult = mpz_class(den / static_cast<long>(ic->den)).get_si();
-      std::int64_t parts[4];
-      const Rational* vs[4] = {&r.l.x, &r.l.y, &r.d.x, &r.d.y};
-      for (int i = 0; i < 4 && ok; ++i) {
-        const mpz_class v = vs[i]->get_num() * (den / vs[i]->get_den());
-        ok = fits(v);
-        if (ok) parts[i] = v.get_si();
-      }
-      if (ok) {
-        o.l = {parts[0], parts[1]};
-        o.d = {parts[2], parts[3]};
-        return successor_id(*ic, k, o, id_of, nullptr);
-      }
-    }
-  }
-  return exact_successor_id(c, k, r, id_of);
-}
-
-bool Explorer::expand_integer(const IntegerConfiguration& c, IntegerSuccessors& fast, const IdOf& id_of) {
-  // All proposals are computed before the first successor is looked up, so
-  // giving up here leaves the store and the graph untouched.
-  if (!fast.actions(c, int_actions_)) return false;
-  // Equal actions (same robot and kind, same outcomes onto the same states
-  // with the same probabilities, same residual) are kept once, the first,
-  // exactly as expand() does; probabilities are compared by their ids.
-  // Keys live in one flat pool with an open-addressing table over it.
-  keys_.clear();
-  std::size_t slots = 64;
-  while (slots < 2 * int_actions_.actions.size()) slots *= 2;
-  key_slots_.assign(slots, ~0u);
-  // Many frames send an outcome to the same point (every frame that makes
-  // some outcome land on a given point of interest), so equal patches are
-  // frequent: their successor is encoded and looked up once per state.
-  std::size_t patch_slots = 64;
-  while (patch_slots < 2 * int_actions_.outcomes.size()) patch_slots *= 2;
-  patch_slots_.assign(patch_slots, ~0u);
-  patches_.clear();
-  auto id_of_patch = [&](int robot, const IntegerOutcome& o) {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (const std::int64_t v : {static_cast<std::int64_t>(robot), o.mult, o.l.x, o.l.y, o.d.x, o.d.y}) {
-      h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
-    }
-    std::size_t slot = (h ^ (h >> 29)) & (patch_slots - 1);
-    for (;; slot = (slot + 1) & (patch_slots - 1)) {
-      const std::uint32_t i = patch_slots_[slot];
-      if (i == ~0u) break;
-      const Patch& p = patches_[i];
-      if (p.robot == robot && p.outcome.mult == o.mult && p.outcome.l == o.l && p.outcome.d == o.d) return p.id;
-    }
-    bool exact = false;
-    const std::optional<StateId> id = successor_id(c, robot, o, id_of, &exact);
-    exact_fallbacks_ += exact;
-    patch_slots_[slot] = static_cast<std::uint32_t>(patches_.size());
-    patches_.push_back({robot, o, id});
-    return id;
-  };
-  for (const IntegerAction& a : int_actions_.actions) {
-    targets_.clear();
-    const std::size_t at = keys_.size();
-    keys_.push_back(a.end - a.begin);
-    keys_.push_back((static_cast<std::uint64_t>(a.robot) << 33) | (static_cast<std::uint64_t>(a.compute) << 32) | a.residual);
-    for (std::uint32_t i = a.begin; i < a.end; ++i) {
-      const IntegerOutcome& o = int_actions_.outcomes[i];
-      const std::optional<StateId> id = id_of_patch(a.robot, o);
-      targets_.push_back(id);
-      keys_.push_back((static_cast<std::uint64_t>(id ? *id + 1ULL : 0ULL) << 32) | o.probability);
-    }
-    std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(at) + 2, keys_.end());
-    std::uint64_t h = 1469598103934665603ULL;
-    for (std::size_t i = at; i < keys_.size(); ++i) h = (h ^ keys_[i]) * 1099511628211ULL;
-    bool repeated = false;
-    std::size_t slot = (h ^ (h >> 29)) & (slots - 1);
-    for (;; slot = (slot + 1) & (slots - 1)) {
-      const std::uint32_t other = key_slots_[slot];
-      if (other == ~0u) break;
-      const std::size_t len = keys_[other] + 2;
-      if (keys_[other] == keys_[at] && std::equal(keys_.begin() + other, keys_.begin() + other + len, keys_.begin() + at)) {
-        repeated = true;
-        break;
-      }
-    }
-    if (repeated) {
-      keys_.resize(at);
-      continue;
-    }
-    key_slots_[slot] = static_cast<std::uint32_t>(at);
-    record(a.robot, a.compute, fast.positive(a.residual), targets_.data(), targets_.size());
-  }
-  return true;
+  stats_.transitions += a.count;
+  if (a.truncated) ++stats_.truncated_actions;
 }
 
 std::vector<ExpandedAction> Explorer::expand_stored(StateId id) const {
-  return expand(state(id), [this](const std::string& e) { return store_.find(e); }, true);
+  Workspace w;
+  return generator_.expand_exact(state(id), [this](const std::string& e) { return store_.find(e); }, true, w);
 }
 
 void Explorer::pad_graph() {
@@ -271,14 +66,14 @@ void Explorer::start_from(const Configuration& start) {
   store_ = StateStore{};
   stats_ = ExplorationStats{};
   depth_.clear();
-  next_ = 0;
+  cursor_ = 0;
   store_full_ = false;
   next_probe_ = 1024;
   seconds_before_ = 0;
   finished_ = false;
-  integer_states_ = 0;
-  exact_fallbacks_ = 0;
-  const Canonical s0 = canonical_form(start, quotient_);
+  work_.integer_states = 0;
+  work_.exact_fallbacks = 0;
+  const Canonical s0 = canonical_form(start, generator_.quotient());
   start_map_ = s0.map;
   std::string enc;
   encode_configuration(s0.configuration, enc);
@@ -310,206 +105,183 @@ std::size_t Explorer::analysis_reserve() const {
   return padding + end_components_bytes(states, actions);
 }
 
+std::optional<StateId> Explorer::id_of(const std::string& enc) {
+  monitor_->poll();
+  if (auto id = store_.find(enc)) return id;
+  if (store_.size() >= limits_.max_states) {
+    store_full_ = true;
+    return std::nullopt;
+  }
+  if (const std::size_t grow = store_.insert_growth(enc.size())) monitor_->admit(grow);
+  admit_growth(depth_, 1);
+  admit_growth(graph_.collision, 1);
+  const StateId id = store_.insert(enc).first;
+  depth_.push_back(depth_[cursor_] + 1);
+  // Collisions are read from the integers when the encoding has them (it
+  // nearly always has), without building GMP rationals.
+  if (decode_integer_configuration(enc, robots_, decoded_)) {
+    bool shared = false;
+    for (std::size_t i = 0; i < robots_ && !shared; ++i) {
+      for (std::size_t j = i + 1; j < robots_ && !shared; ++j) shared = decoded_.points[2 * i] == decoded_.points[2 * j];
+    }
+    graph_.collision.push_back(shared);
+  } else {
+    graph_.collision.push_back(has_collision(decode_configuration(enc, robots_)));
+  }
+  return id;
+}
+
+Explorer::Mark Explorer::mark() const {
+  return {store_.size(), graph_.actions.size(), graph_.targets.size(), stats_.transitions, stats_.dropped,
+          stats_.truncated_actions, stats_.max_depth_reached, work_.integer_states, work_.exact_fallbacks,
+          store_full_};
+}
+
+void Explorer::rollback(const Mark& m) {
+  store_.truncate(m.states);
+  depth_.resize(m.states);
+  graph_.collision.resize(m.states);
+  graph_.actions.resize(m.actions);
+  graph_.target_begin.resize(m.actions + 1);
+  graph_.targets.resize(m.targets);
+  stats_.transitions = m.transitions;
+  stats_.dropped = m.dropped;
+  stats_.truncated_actions = m.truncated;
+  stats_.max_depth_reached = m.max_depth;
+  work_.integer_states = m.integer_states;
+  work_.exact_fallbacks = m.fallbacks;
+  store_full_ = m.store_full;
+  work_.release();
+}
+
+std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
+  const Mark before = mark();
+  bool reached = false;
+  try {
+    // Limits are polled inside the expansion too (a state of a thousand
+    // robots, or a distribution of 10^8 outcomes, takes minutes); one
+    // reached there rolls back what this state added, so that the graph
+    // only ever holds wholly expanded states.
+    monitor_->poll();
+    stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_[cursor_]);
+    const Configuration* parent = nullptr;
+    Configuration exact_parent;
+    generator_.expand(store_.encoding(cursor_), robots_, [this](const std::string& e) { return id_of(e); },
+                      static_cast<bool>(goal), work_, [&](const ActionRecord& a) {
+                        record(a);
+                        if (!goal || reached || a.exact == nullptr) return;
+                        if (parent == nullptr) {
+                          exact_parent = state(cursor_);
+                          parent = &exact_parent;
+                        }
+                        reached = goal(*parent, *a.exact);
+                      });
+    admit_growth(graph_.action_begin, 1);
+    admit_growth(graph_.explored, 1);
+  } catch (const LimitReached& e) {
+    rollback(before);
+    return e.reason();
+  } catch (const std::bad_alloc&) {
+    // An allocation that no prediction caught: the memory limit all the
+    // same, with the state rolled back (which frees its scratch).
+    rollback(before);
+    return StopReason::memory_limit;
+  }
+  graph_.action_begin.push_back(graph_.actions.size());
+  graph_.explored.push_back(true);
+  ++stats_.expanded;
+  ++cursor_;
+  if (reached) return StopReason::goal;
+  return std::nullopt;
+}
+
+std::optional<StopReason> Explorer::run_probe(const Probe& probe) {
+  // The probe of the partial graph comes first, for the states expanded so
+  // far: a probe stopped by a limit is then run again by a resumed search,
+  // which keeps the schedule -- and the result -- of an uninterrupted one.
+  const std::size_t expanded = graph_.explored.size();
+  const std::size_t reserve = monitor_->reserve();
+  pad_graph();
+  bool done = false;
+  std::optional<StopReason> limit;
+  try {
+    // The probe's analysis is what the reserve kept room for.
+    monitor_->set_reserve(0);
+    done = probe(graph_);
+  } catch (const LimitReached& e) {
+    limit = e.reason();
+  } catch (const std::bad_alloc&) {
+    limit = StopReason::memory_limit;
+  }
+  monitor_->set_reserve(reserve);
+  graph_.explored.resize(expanded);
+  graph_.action_begin.resize(expanded + 1);
+  if (limit) return limit;
+  next_probe_ *= 2;
+  if (done) return StopReason::goal;
+  return std::nullopt;
+}
+
+void Explorer::between_states(double seconds_now) {
+  if (checkpoint_hook_ && monitor_->checkpoint_due()) {
+    // Between two states: what the hook saves is a search that a resume
+    // continues exactly.
+    stats_.seconds = seconds_before_ + seconds_now;
+    checkpoint_hook_(*this);
+    if (monitor_->checkpoint_due()) monitor_->checkpoint_written();
+  }
+  if ((cursor_ & 63) != 0) return;
+  if (progress_.show) {
+    monitor_->progress({seconds_before_ + seconds_now, store_.size(), store_.size() - cursor_, stats_.transitions});
+  }
+  // Room for the analysis of the graph as it grows (the monitor's memory
+  // check and every admission keep it free).
+  if ((cursor_ & 1023) == 0) monitor_->set_reserve(analysis_reserve());
+}
+
 void Explorer::run(const Goal& goal, const Probe& probe) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   std::optional<Monitor> own;
-  Monitor* monitor = progress_.monitor;
-  if (monitor == nullptr) {
+  monitor_ = progress_.monitor;
+  if (monitor_ == nullptr) {
     MonitorOptions mo;
     mo.time_limit = limits_.time_limit;
     mo.memory_limit_bytes = limits_.memory_limit_mb << 20;
     mo.interrupt = progress_.interrupt;
-    own.emplace(mo);
-    monitor = &*own;
-  }
-  monitor_ = monitor;
-  std::optional<IntegerSuccessors> fast;
-  if (path_ == ArithmeticPath::integer_first && !goal &&
-      IntegerSuccessors::covers(gen_.model(), gen_.algorithm(), gen_.proposals())) {
-    fast.emplace(gen_.model(), gen_.algorithm(), gen_.proposals(), gen_.expansion());
+    monitor_ = &own.emplace(mo);
   }
   // Everything below polls the monitor -- the generators, the algorithms'
-  // distributions, the probe's analysis -- inside the try blocks of the
-  // loop, which turn a limit into the search's stop.
-  const StopScope scope(monitor);
-  std::string state_bytes;
-  IntegerConfiguration parent, stored;
-
-  std::uint32_t current_depth = 0;
-  auto id_of = [&](const std::string& enc) -> std::optional<StateId> {
-    monitor->poll();
-    if (auto id = store_.find(enc)) return id;
-    if (store_.size() >= limits_.max_states) {
-      store_full_ = true;
-      return std::nullopt;
-    }
-    if (const std::size_t grow = store_.insert_growth(enc.size())) monitor->admit(grow);
-    admit_growth(depth_, 1);
-    admit_growth(graph_.collision, 1);
-    const StateId id = store_.insert(enc).first;
-    depth_.push_back(current_depth + 1);
-    if (decode_integer_configuration(enc, robots_, stored)) {
-      bool shared = false;
-      for (std::size_t i = 0; i < robots_ && !shared; ++i) {
-        for (std::size_t j = i + 1; j < robots_ && !shared; ++j) shared = stored.points[2 * i] == stored.points[2 * j];
-      }
-      graph_.collision.push_back(shared);
-    } else {
-      graph_.collision.push_back(has_collision(decode_configuration(enc, robots_)));
-    }
-    return id;
-  };
-
-  // What a state adds, to be rolled back when a limit stops its expansion.
-  struct Mark {
-    std::size_t states, actions, targets, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
-    bool store_full;
-  };
-  auto rollback = [&](const Mark& m) {
-    store_.truncate(m.states);
-    depth_.resize(m.states);
-    graph_.collision.resize(m.states);
-    graph_.actions.resize(m.actions);
-    graph_.target_begin.resize(m.actions + 1);
-    graph_.targets.resize(m.targets);
-    stats_.transitions = m.transitions;
-    stats_.dropped = m.dropped;
-    stats_.truncated_actions = m.truncated;
-    stats_.max_depth_reached = m.max_depth;
-    integer_states_ = m.integer_states;
-    exact_fallbacks_ = m.fallbacks;
-    store_full_ = m.store_full;
-    // The scratch buffers of a huge state (a thousand robots' proposals)
-    // may hold gigabytes that the analysis after the stop needs.
-    int_actions_ = IntegerActions{};
-    targets_ = {};
-    keys_ = {};
-    key_slots_ = {};
-    patches_ = {};
-    patch_slots_ = {};
-  };
-
-  auto last_report = t0;
-  std::size_t last_transitions = stats_.transitions;
-  StopReason stop = StopReason::complete;
-  while (true) {
-    // The probe of the partial graph comes first, for the states expanded
-    // so far: a probe stopped by a limit is then run again by a resumed
-    // search, which keeps the schedule -- and the result -- of an
-    // uninterrupted one.
-    if (probe && stats_.expanded == next_probe_) {
-      const std::size_t expanded = graph_.explored.size();
-      const std::size_t reserve = monitor->reserve();
-      pad_graph();
-      bool done = false;
-      std::optional<StopReason> limit;
-      try {
-        // The probe's analysis is what the reserve kept room for.
-        monitor->set_reserve(0);
-        done = probe(graph_);
-      } catch (const LimitReached& e) {
-        limit = e.reason();
-      } catch (const std::bad_alloc&) {
-        limit = StopReason::memory_limit;
-      }
-      monitor->set_reserve(reserve);
-      graph_.explored.resize(expanded);
-      graph_.action_begin.resize(expanded + 1);
-      if (limit) { stop = *limit; break; }
-      next_probe_ *= 2;
-      if (done) { stop = StopReason::goal; break; }
-    }
-    if (next_ >= store_.size()) break;
-    if (checkpoint_hook_ && monitor->checkpoint_due()) {
-      // Between two states: what the hook saves is a search that a resume
-      // continues exactly.
-      stats_.seconds = seconds_before_ + std::chrono::duration<double>(Clock::now() - t0).count();
-      checkpoint_hook_(*this);
-      if (monitor->checkpoint_due()) monitor->checkpoint_written();
-    }
-    if ((next_ & 63) == 0) {
-      const auto now = Clock::now();
-      if (progress_.show && std::chrono::duration<double>(now - last_report).count() >= 1.0) {
-        const double dt = std::chrono::duration<double>(now - last_report).count();
-        std::fprintf(stderr, "[ascat] %.0fs: states %zu, frontier %zu, transitions %zu (%.0f/s), memory %zu MiB\n",
-                     seconds_before_ + std::chrono::duration<double>(now - t0).count(), store_.size(),
-                     store_.size() - next_, stats_.transitions,
-                     static_cast<double>(stats_.transitions - last_transitions) / dt, resident_bytes() >> 20);
-        last_report = now;
-        last_transitions = stats_.transitions;
-      }
-      // Room for the analysis of the graph as it grows (the monitor's
-      // memory check and every admission keep it free).
-      if ((next_ & 1023) == 0) monitor->set_reserve(analysis_reserve());
-    }
+  // distributions, the probe's analysis -- and a limit becomes the
+  // search's stop.
+  const StopScope scope(monitor_);
+  monitor_->progress_start(stats_.transitions);
+  std::optional<StopReason> stop;
+  while (!stop) {
+    if (probe && stats_.expanded == next_probe_ && (stop = run_probe(probe))) break;
+    if (cursor_ >= store_.size()) break;
+    between_states(seconds());
     if (store_full_) {
       // The store is full: expanding the frontier would only generate
       // successors that are dropped, at full cost.  Stop here and leave the
       // frontier unexplored.
       stop = StopReason::max_states;
-      break;
-    }
-    if (depth_[next_] >= limits_.max_depth) {
+    } else if (depth_[cursor_] >= limits_.max_depth) {
       // Breadth-first: every later state is at least as deep.
       stop = StopReason::max_depth;
-      break;
+    } else {
+      stop = expand_next(goal);
     }
-    const Mark mark{store_.size(), graph_.actions.size(), graph_.targets.size(), stats_.transitions,
-                    stats_.dropped, stats_.truncated_actions, stats_.max_depth_reached, integer_states_,
-                    exact_fallbacks_, store_full_};
-    bool reached = false;
-    try {
-      // Limits are polled inside the expansion too (a state of a thousand
-      // robots, or a distribution of 10^8 outcomes, takes minutes); one
-      // reached there rolls back what this state added, so that the graph
-      // only ever holds wholly expanded states.
-      monitor->poll();
-      current_depth = depth_[next_];
-      stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, current_depth);
-      bool integer_done = false;
-      if (fast) {
-        // The store may grow while this state is expanded: work on a copy.
-        // expand_integer() gives up, if at all, before it records anything.
-        state_bytes.assign(store_.encoding(next_));
-        if (decode_integer_configuration(state_bytes, robots_, parent) && expand_integer(parent, *fast, id_of)) {
-          integer_done = true;
-          ++integer_states_;
-        }
-      }
-      if (!integer_done) {
-        const Configuration c = state(next_);
-        for (const ExpandedAction& a : expand(c, id_of, false)) {
-          record(robot_of(a.action.step), std::holds_alternative<LookCompute>(a.action.step),
-                 sgn(a.action.residual) > 0, a.targets.data(), a.targets.size());
-          if (goal && !reached && goal(c, a)) reached = true;
-        }
-      }
-      admit_growth(graph_.action_begin, 1);
-      admit_growth(graph_.explored, 1);
-    } catch (const LimitReached& e) {
-      rollback(mark);
-      stop = e.reason();
-      break;
-    } catch (const std::bad_alloc&) {
-      // An allocation that no prediction caught: the memory limit all the
-      // same, with the state rolled back (which frees its scratch).
-      rollback(mark);
-      stop = StopReason::memory_limit;
-      break;
-    }
-    graph_.action_begin.push_back(graph_.actions.size());
-    graph_.explored.push_back(true);
-    ++stats_.expanded;
-    ++next_;
-    if (reached) { stop = StopReason::goal; break; }
   }
+  // The analysis after the search gets the memory the reserve kept for
+  // it, and what the scratch held.
+  monitor_->set_reserve(0);
+  work_.release();
   monitor_ = nullptr;
-  stats_.seconds = seconds_before_ + std::chrono::duration<double>(Clock::now() - t0).count();
+  stats_.seconds = seconds_before_ + seconds();
   seconds_before_ = stats_.seconds;
-  // The analysis after the search gets the memory the reserve kept for it.
-  monitor->set_reserve(0);
-  finish(stop);
+  finish(stop.value_or(StopReason::complete));
 }
 
 void Explorer::finish(StopReason stop) {
@@ -541,7 +313,7 @@ void Explorer::save(CheckpointWriter& out) const {
   out.u64(robots_);
   out.u64(finished_ ? 1 : 0);
   out.u64(static_cast<std::uint64_t>(stats_.stop));
-  out.u64(next_);
+  out.u64(cursor_);
   out.u64(store_full_ ? 1 : 0);
   out.u64(next_probe_);
   out.f64(stats_.seconds);
@@ -550,8 +322,8 @@ void Explorer::save(CheckpointWriter& out) const {
   out.u64(stats_.dropped);
   out.u64(stats_.truncated_actions);
   out.u64(stats_.max_depth_reached);
-  out.u64(integer_states_);
-  out.u64(exact_fallbacks_);
+  out.u64(work_.integer_states);
+  out.u64(work_.exact_fallbacks);
   store_.save(out);
   out.raw_vector(depth_);
   out.bits(graph_.collision);
@@ -580,7 +352,7 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   finished_ = in.u64() != 0;
   const std::uint64_t stop = in.u64();
   if (stop > static_cast<std::uint64_t>(StopReason::goal)) inconsistent("stop reason");
-  next_ = static_cast<StateId>(in.u64());
+  cursor_ = static_cast<StateId>(in.u64());
   store_full_ = in.u64() != 0;
   next_probe_ = in.u64();
   const double seconds = in.f64();
@@ -589,8 +361,8 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   stats_.dropped = in.u64();
   stats_.truncated_actions = in.u64();
   stats_.max_depth_reached = in.u64();
-  integer_states_ = in.u64();
-  exact_fallbacks_ = in.u64();
+  work_.integer_states = in.u64();
+  work_.exact_fallbacks = in.u64();
   const std::string first(store_.encoding(0));
   store_.load(in);
   const std::size_t n = store_.size();
@@ -615,7 +387,7 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   // The invariants every later step relies on, so that nothing past this
   // point can read out of bounds.
   if (depth_.size() != n || graph_.collision.size() != n) inconsistent("per-state arrays");
-  if (expanded > n || next_ != expanded || graph_.action_begin.size() != expanded + 1) inconsistent("cursor");
+  if (expanded > n || cursor_ != expanded || graph_.action_begin.size() != expanded + 1) inconsistent("cursor");
   if (graph_.action_begin.front() != 0 || graph_.action_begin.back() != actions) inconsistent("action ranges");
   for (std::size_t i = 0; i < expanded; ++i) {
     if (graph_.action_begin[i] > graph_.action_begin[i + 1]) inconsistent("action ranges");

@@ -5,11 +5,9 @@
 /// crash the search but mark what they left unexplored.
 
 #include "engine/game_graph.hpp"
-#include "engine/integer_successors.hpp"
 #include "engine/monitor.hpp"
+#include "engine/next_state_generator.hpp"
 #include "engine/state_store.hpp"
-#include "engine/successor_generator.hpp"
-#include "geometry/canonical_form.hpp"
 
 #include <atomic>
 #include <functional>
@@ -32,15 +30,6 @@ struct ExplorationLimits {
   /// when ProgressOptions::monitor is not given.
   std::size_t memory_limit_mb = 0;
 };
-
-/// How the search computes successors.  Both give the same graph, store
-/// and statistics (a test compares them); `integer_first` is faster.
-enum class ArithmeticPath {
-  integer_first,  ///< IntegerSuccessors where it covers the setting and values fit; exact otherwise
-  exact_only,     ///< the reference SuccessorGenerator (GMP rationals) for every state
-};
-ArithmeticPath parse_arithmetic_path(const std::string& s);  ///< "integer-first" | "exact"; throws InputError
-std::string to_string(ArithmeticPath p);
 
 struct ProgressOptions {
   bool show = true;                              ///< a line on stderr about once a second
@@ -68,20 +57,11 @@ struct ExplorationStats {
   bool complete() const { return unexplored() == 0 && truncated_actions == 0; }
 };
 
-/// An action of a state with its successors' ids (nothing when dropped) and
-/// the maps that send each successor onto its canonical state.
-struct ExpandedAction {
-  GeneratedAction action;
-  std::vector<std::optional<StateId>> targets;
-  std::vector<Similarity> maps;  ///< filled by expand_stored() only
-  bool escape() const;
-};
-
 class Explorer {
 public:
   Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {},
            ArithmeticPath path = ArithmeticPath::integer_first)
-      : gen_(g), quotient_(q), limits_(l), progress_(p), path_(path) {}
+      : generator_(g, q, l.max_coord_bits, path), limits_(l), progress_(p) {}
 
   using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
   using Probe = std::function<bool(const GameGraph&)>;
@@ -136,13 +116,29 @@ public:
 
   /// States whose successors the integer path computed, and successors
   /// that needed the exact fallback (for reports and tests).
-  std::size_t integer_states() const { return integer_states_; }
-  std::size_t exact_fallbacks() const { return exact_fallbacks_; }
+  std::size_t integer_states() const { return work_.integer_states; }
+  std::size_t exact_fallbacks() const { return work_.exact_fallbacks; }
 
 private:
-  using IdOf = std::function<std::optional<StateId>(const std::string&)>;
+  /// What a state adds, to be rolled back when a limit stops its expansion.
+  struct Mark {
+    std::size_t states, actions, targets, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
+    bool store_full;
+  };
   void start_from(const Configuration& start);
   void run(const Goal& goal, const Probe& probe);
+  /// The id of a successor's encoding, inserted at the next depth when new;
+  /// nothing when the store is full (Storm's state-to-id callback).
+  std::optional<StateId> id_of(const std::string& encoding);
+  /// Expands the state at the cursor and records its actions: the stop it
+  /// ends with (a limit, rolled back; the goal), nothing otherwise.
+  std::optional<StopReason> expand_next(const Goal& goal);
+  /// Runs the probe on the graph so far: the stop it ends with, if any.
+  std::optional<StopReason> run_probe(const Probe& probe);
+  /// Checkpoint, progress line and analysis reserve, between two states.
+  void between_states(double seconds_now);
+  Mark mark() const;
+  void rollback(const Mark& m);
   void finish(StopReason stop);
   void pad_graph();
   /// Throws LimitReached(memory_limit) when growing `v` by `extra`
@@ -152,55 +148,21 @@ private:
   /// Memory the analysis of the graph will need (kept free by the monitor).
   std::size_t analysis_reserve() const;
   /// Appends one action with its targets to the graph and the statistics.
-  void record(int robot, bool compute, bool truncated, const std::optional<StateId>* targets, std::size_t count);
-  /// The search step of the integer path for the state `c`: false when a
-  /// value does not fit (nothing recorded; use the exact path).
-  bool expand_integer(const IntegerConfiguration& c, IntegerSuccessors& fast, const IdOf& id_of);
-  /// The id of the successor `o` of `c` (robot `k` acting), nothing when a
-  /// limit drops it.  `*exact` is set when a value did not fit and the
-  /// successor was encoded from GMP rationals.
-  std::optional<StateId> successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
-                                      const IdOf& id_of, bool* exact) const;
-  /// The id of `c` with robot `k` replaced by `r`, encoded from GMP rationals.
-  std::optional<StateId> exact_successor_id(Configuration c, int k, const Robot& r, const IdOf& id_of) const;
-  /// The same for a successor given by its acting robot's new state.
-  std::optional<StateId> successor_id(const Configuration& c, const std::optional<IntegerConfiguration>& ic, int k,
-                                      const Robot& r, const IdOf& id_of) const;
-  /// `with_maps`: also compute the canonical maps (the search itself only
-  /// needs the target ids; certificates and paths need the maps).
-  std::vector<ExpandedAction> expand(const Configuration& c,
-                                     const std::function<std::optional<StateId>(const std::string&)>& id_of,
-                                     bool with_maps) const;
+  void record(const ActionRecord& a);
 
-  const SuccessorGenerator& gen_;
-  Quotient quotient_;
+  NextStateGenerator generator_;
   ExplorationLimits limits_;
   ProgressOptions progress_;
-  ArithmeticPath path_;
   std::size_t robots_ = 0;
-  std::size_t integer_states_ = 0;
-  std::size_t exact_fallbacks_ = 0;
-  // Buffers of the integer path, reused from state to state.
-  IntegerActions int_actions_;
-  mutable IntegerConfiguration successor_;  // scratch of successor_id(), also used by expand_stored()
-  mutable std::string encoding_;
-  std::vector<std::optional<StateId>> targets_;
-  std::vector<std::uint64_t> keys_;        ///< per action: length, header, sorted (target, probability)
-  std::vector<std::uint32_t> key_slots_;   ///< open addressing over keys_ offsets; ~0u is empty
-  struct Patch {
-    int robot;
-    IntegerOutcome outcome;
-    std::optional<StateId> id;
-  };
-  std::vector<Patch> patches_;              ///< successors of the current state already looked up
-  std::vector<std::uint32_t> patch_slots_;  ///< open addressing over patches_; ~0u is empty
+  Workspace work_;  ///< the one worker's scratch
+  IntegerConfiguration decoded_;  ///< scratch of id_of()
   StateStore store_;
   GameGraph graph_;
   ExplorationStats stats_;
   Similarity start_map_;
   // The breadth-first search between two states (what save() writes).
   std::vector<std::uint32_t> depth_;  ///< per stored state
-  StateId next_ = 0;                  ///< the next state to expand
+  StateId cursor_ = 0;                ///< the next state to expand
   bool store_full_ = false;           ///< a successor was dropped by --max-states
   std::size_t next_probe_ = 1024;     ///< expanded states at the next probe
   double seconds_before_ = 0;         ///< of the runs before a resume

@@ -13,8 +13,6 @@ bool fits61(const mpz_class& z) {
   return mpz_sizeinbase(z.get_mpz_t(), 2) < 61;
 }
 
-constexpr int kTurns = 4;  // powers of i
-constexpr int kFlips = 2;  // handedness kept or flipped
 
 }  // namespace
 
@@ -78,43 +76,28 @@ IntegerSuccessors::ViewData& IntegerSuccessors::view_data(int key) {
     v.alt_begin.push_back(static_cast<std::uint32_t>(destinations.size()));
     v.residual.push_back(intern(d.residual));
   }
-  // The u of propose_frames(): distinct non-zero destinations, sorted.
-  std::vector<Point> us;
-  for (const Point& u : destinations) if (!u.is_zero()) us.push_back(u);
-  std::sort(us.begin(), us.end());
-  us.erase(std::unique(us.begin(), us.end()), us.end());
-  const bool plane = model_.dimension == 2;
-  const std::size_t hands = plane ? 2 : 1;
-  v.base_kinds = 1 + us.size() * hands;
-  std::vector<Rational> scales{Rational(1)};
-  for (const Rational& s : proposals_.scales) scales.push_back(s);
-  const Point turns[kTurns] = {{Rational(1), Rational(0)}, {Rational(0), Rational(1)},
-                               {Rational(-1), Rational(0)}, {Rational(0), Rational(-1)}};
-  // A frame of kind (scale s, flip, turn, base b) has z = V * w with V = 1
-  // for the identity family (b = 0) and V = t - p for a point of interest t;
-  // w = i^turn * s * (1, 1/u or 1/conj(u)) and the handedness of the base
-  // (flipped when flip = 1).  An outcome with local destination u_j then
-  // lands at p + V * rho with rho = w * u_j (direct) or w * conj(u_j).
+  // The frames of propose_frames(), kind by kind (schedulers/proposal_kinds.hpp):
+  // an outcome with local destination u_j lands at p + z u_j (or p + z
+  // conj(u_j)), z = factor (identity kinds) or factor * (t - p).  The table
+  // holds rho = factor * u_j, or factor * conj(u_j), per kind and outcome.
+  const std::vector<Point> us = coincidence_destinations(alts);
+  v.layout.plane = model_.dimension == 2;
+  v.layout.extended = proposals_.set == ProposalSet::extended;
+  v.layout.scales = 1 + proposals_.scales.size();
+  v.layout.destinations = us.size();
   const std::size_t total = destinations.size();
-  // The table is (frames kinds x outcomes): quadratic in --max-outcomes.
-  admit_allocation(scales.size() * kFlips * kTurns * v.base_kinds * total * sizeof(GaussianRational));
-  v.rho.resize(scales.size() * kFlips * kTurns * v.base_kinds * total);
-  for (std::size_t s = 0; s < scales.size(); ++s) {
-    for (int flip = 0; flip < kFlips; ++flip) {
-      for (int t = 0; t < kTurns; ++t) {
-        for (std::size_t b = 0; b < v.base_kinds; ++b) {
-          Point w(Rational(1), Rational(0));
-          bool mirrored = false;
-          if (b > 0) {
-            const Point& u = us[(b - 1) / hands];
-            mirrored = (b - 1) % hands == 1;
-            w = Point(Rational(1), Rational(0)) / (mirrored ? conj(u) : u);
-          }
-          if (flip == 1) mirrored = !mirrored;
-          w = scales[s] * (w * turns[t]);
-          const std::size_t kind = ((s * kFlips + static_cast<std::size_t>(flip)) * kTurns + static_cast<std::size_t>(t)) * v.base_kinds + b;
+  // The table is (frame kinds x outcomes): quadratic in --max-outcomes.
+  admit_allocation(v.layout.kinds() * total * sizeof(GaussianRational));
+  v.rho.resize(v.layout.kinds() * total);
+  for (std::size_t s = 0; s < v.layout.scales; ++s) {
+    for (int flip = 0; flip < kFrameFlips; ++flip) {
+      for (int t = 0; t < kFrameTurns; ++t) {
+        for (std::size_t b = 0; b < v.layout.base_kinds(); ++b) {
+          const FrameKind kind{s, flip, t, b};
+          const Frame f = frame_factor(v.layout, kind, us, proposals_.scales);
+          const std::size_t at = frame_kind_index(v.layout, kind) * total;
           for (std::size_t j = 0; j < total; ++j) {
-            const Point rho = w * (mirrored ? conj(destinations[j]) : destinations[j]);
+            const Point rho = f.z * (f.mirrored() ? conj(destinations[j]) : destinations[j]);
             mpz_class c;
             mpz_lcm(c.get_mpz_t(), rho.x.get_den_mpz_t(), rho.y.get_den_mpz_t());
             const mpz_class a = rho.x.get_num() * (c / rho.x.get_den());
@@ -123,7 +106,7 @@ IntegerSuccessors::ViewData& IntegerSuccessors::view_data(int key) {
               v.fits = false;
               continue;
             }
-            v.rho[kind * total + j] = {a.get_si(), bb.get_si(), c.get_si()};
+            v.rho[at + j] = {a.get_si(), bb.get_si(), c.get_si()};
           }
           poll_stop();
         }
@@ -237,53 +220,15 @@ void IntegerSuccessors::compute_actions(const IntegerConfiguration& c, int k, In
     emit_compute(c, k, v, 0, nullptr, out);
     return;
   }
-  // The frames of propose_frames(), in its order: scale blocks (1 first),
-  // each with the unflipped then the flipped handedness; in each, the base
-  // frames (identity, then for each point of interest t != p and each u the
-  // direct and mirrored coincidence frames), then every base frame's
-  // quarter turns.
-  const bool plane = model_.dimension == 2;
-  const bool extended = proposals_.set == ProposalSet::extended;
-  const std::size_t hands = plane ? 2 : 1;
-  const std::size_t scales = extended ? 1 + proposals_.scales.size() : 1;
-  const int flips = extended && plane ? 2 : 1;
   // Points of interest equal to p give no coincidence frame (parts and e
   // are below 2^61, so the products fit).
-  auto at_p = [&](const ScaledPoint& t) {
-    return static_cast<i128>(t.n.x) == static_cast<i128>(p.x) * t.e &&
-           static_cast<i128>(t.n.y) == static_cast<i128>(p.y) * t.e;
+  auto at_p = [&](std::size_t t) {
+    return static_cast<i128>(poi_[t].n.x) == static_cast<i128>(p.x) * poi_[t].e &&
+           static_cast<i128>(poi_[t].n.y) == static_cast<i128>(p.y) * poi_[t].e;
   };
-  auto base = [&](std::size_t s, int flip, int turn) {
-    const std::size_t first = ((s * kFlips + static_cast<std::size_t>(flip)) * kTurns + static_cast<std::size_t>(turn)) * v.base_kinds;
-    emit_compute(c, k, v, first, nullptr, out);
-    for (const ScaledPoint& t : poi_) {
-      if (at_p(t)) continue;
-      for (std::size_t b = 1; b < v.base_kinds; b += hands) {
-        emit_compute(c, k, v, first + b, &t, out);
-        if (plane) emit_compute(c, k, v, first + b + 1, &t, out);
-      }
-    }
-  };
-  for (std::size_t s = 0; s < scales; ++s) {
-    for (int flip = 0; flip < flips; ++flip) {
-      base(s, flip, 0);
-      if (!extended) continue;
-      // propose_frames() lists the turns base frame by base frame; emit
-      // them in that order.
-      const std::size_t first = (s * kFlips + static_cast<std::size_t>(flip)) * kTurns;
-      auto turns_of = [&](std::size_t b, const ScaledPoint* t) {
-        for (int turn = 1; turn < kTurns; ++turn) {
-          if (!plane && turn != 2) continue;
-          emit_compute(c, k, v, (first + static_cast<std::size_t>(turn)) * v.base_kinds + b, t, out);
-        }
-      };
-      turns_of(0, nullptr);
-      for (const ScaledPoint& t : poi_) {
-        if (at_p(t)) continue;
-        for (std::size_t b = 1; b < v.base_kinds; ++b) turns_of(b, &t);
-      }
-    }
-  }
+  for_each_frame_kind(v.layout, poi_.size(), at_p, [&](const FrameKind& kind, std::size_t t) {
+    emit_compute(c, k, v, frame_kind_index(v.layout, kind), t == kNoTarget ? nullptr : &poi_[t], out);
+  });
 }
 
 void IntegerSuccessors::move_actions(const IntegerConfiguration& c, int k, IntegerActions& out) {
@@ -291,7 +236,7 @@ void IntegerSuccessors::move_actions(const IntegerConfiguration& c, int k, Integ
   const GaussianInteger& d = c.points[2 * static_cast<std::size_t>(k) + 1];
   const i128 sx = static_cast<i128>(d.x) - l.x, sy = static_cast<i128>(d.y) - l.y;
   // As propose_moves(): d first, then the points of interest in ]l, d[ and
-  // the fractions, by distance from l, duplicate-free.
+  // the fractions; for_each_move() orders them.
   stops_.clear();
   stops_.push_back({d, 1});
   for (const ScaledPoint& t : poi_) {
@@ -322,37 +267,29 @@ void IntegerSuccessors::move_actions(const IntegerConfiguration& c, int k, Integ
     dist(b, nb, eb);
     return mul(na, eb) < mul(nb, ea);
   };
-  std::sort(stops_.begin() + 1, stops_.end(), closer);
-  // Stops at one distance from l on the segment are one point.
-  stops_.erase(std::unique(stops_.begin() + 1, stops_.end(),
-                           [&](const ScaledPoint& a, const ScaledPoint& b) { return !closer(a, b) && !closer(b, a); }),
-               stops_.end());
-  for (std::size_t i = 0; i < stops_.size(); ++i) {
-    const ScaledPoint& s = stops_[i];
-    const bool before_d = i > 0;
-    if (before_d && min_num_ > 0) {
-      // dist2(l, s) < min_move^2, i.e. |s - l|^2 md^2 < mn^2 (den e)^2.
-      i128 num, e2;
-      dist(s, num, e2);
-      const i128 de = mul(c.den, s.e);
-      if (mul(num, mul(min_den_, min_den_)) < mul(mul(min_num_, min_num_), mul(de, de))) continue;
-    }
-    for (int interrupt = 0; interrupt < (model_.flexible() && before_d ? 2 : 1); ++interrupt) {
-      IntegerAction act;
-      act.robot = k;
-      act.compute = false;
-      act.residual = zero_;
-      act.begin = static_cast<std::uint32_t>(out.outcomes.size());
-      IntegerOutcome o;
-      o.probability = one_;
-      o.mult = s.e;
-      o.l = s.n;
-      o.d = interrupt ? s.n : GaussianInteger{narrow(mul(d.x, s.e)), narrow(mul(d.y, s.e))};
-      out.outcomes.push_back(o);
-      act.end = act.begin + 1;
-      out.actions.push_back(act);
-    }
-  }
+  auto too_short = [&](const ScaledPoint& s) {
+    if (min_num_ == 0) return false;
+    // dist2(l, s) < min_move^2, i.e. |s - l|^2 md^2 < mn^2 (den e)^2.
+    i128 num, e2;
+    dist(s, num, e2);
+    const i128 de = mul(c.den, s.e);
+    return mul(num, mul(min_den_, min_den_)) < mul(mul(min_num_, min_num_), mul(de, de));
+  };
+  for_each_move(stops_, model_.flexible(), closer, too_short, [&](const ScaledPoint& s, Interrupt interrupt) {
+    IntegerAction act;
+    act.robot = k;
+    act.compute = false;
+    act.residual = zero_;
+    act.begin = static_cast<std::uint32_t>(out.outcomes.size());
+    IntegerOutcome o;
+    o.probability = one_;
+    o.mult = s.e;
+    o.l = s.n;
+    o.d = interrupt == Interrupt::yes ? s.n : GaussianInteger{narrow(mul(d.x, s.e)), narrow(mul(d.y, s.e))};
+    out.outcomes.push_back(o);
+    act.end = act.begin + 1;
+    out.actions.push_back(act);
+  });
 }
 
 bool IntegerSuccessors::actions(const IntegerConfiguration& c, IntegerActions& out) {

@@ -8,6 +8,7 @@
 
 #include "algorithms/algorithm.hpp"
 #include "geometry/integer_configuration.hpp"
+#include "schedulers/proposal_kinds.hpp"
 #include "schedulers/proposals.hpp"
 
 #include <array>
@@ -81,7 +82,7 @@ private:
     bool ready = false;
     bool fits = true;         ///< every rho below fits; otherwise the exact path
     bool invariant = false;   ///< Algorithm::frame_invariant()
-    std::size_t base_kinds = 1;  ///< identity, then (u, handedness) pairs
+    FrameLayout layout;       ///< the frame kinds of this view's robot (schedulers/proposal_kinds.hpp)
     std::vector<std::uint32_t> alt_begin;  ///< outcome offsets of each alternative, and the total
     std::vector<std::uint32_t> outcome_probability;
     std::vector<std::uint32_t> residual;

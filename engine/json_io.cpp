@@ -38,14 +38,17 @@ Json model_to_json(const Model& m, int robots) {
               {"min_move", to_json(m.min_move)}};
 }
 
-namespace {
 const Json& field(const Json& j, const char* name, const std::string& where) {
   if (!j.is_object() || !j.contains(name)) {
     throw InputError(where + ": missing field '" + name + "'");
   }
   return j.at(name);
 }
-}  // namespace
+
+const Json& object_from_json(const Json& j, const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": expected an object, got " + describe_json(j));
+  return j;
+}
 
 std::string describe_json(const Json& j) {
   switch (j.type()) {

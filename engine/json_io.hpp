@@ -45,6 +45,13 @@ Frame frame_from_json(const Json& j, const std::string& where);
 /// e.g. "model.robots: 4294967299 is out of range (expected an integer from
 /// 1 to 1000)".
 std::int64_t integer_from_json(const Json& j, const std::string& where, std::int64_t min, std::int64_t max);
+/// The member `name` of the object `j`.  Throws InputError "WHERE: missing
+/// field 'NAME'" when `j` has no such member or is no object.
+const Json& field(const Json& j, const char* name, const std::string& where);
+/// `j` itself when it is an object; throws InputError "WHERE: expected an
+/// object, got ..." otherwise (the certificate reader's objects say so before
+/// they say which field is missing).
+const Json& object_from_json(const Json& j, const std::string& where);
 /// "true" or "false"; throws InputError naming `where` otherwise.
 bool boolean_from_json(const Json& j, const std::string& where);
 /// A short description of a JSON value for messages: `2.0`, `"abc"` (cut by

@@ -125,6 +125,8 @@ Monitor::Monitor(const MonitorOptions& o)
       checkpoint_every_(o.checkpoint_every),
       interrupt_(o.interrupt),
       memory_limit_(o.memory_limit_bytes),
+      progress_(o.progress),
+      last_progress_(start_),
       statm_(::open("/proc/self/statm", O_RDONLY | O_CLOEXEC)) {
   if (o.time_limit > 0) {
     deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
@@ -200,6 +202,24 @@ void Monitor::checkpoint_written(double next_in) {
   const double in = next_in < 0 ? checkpoint_every_ : next_in;
   const auto next = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(in));
   next_checkpoint_.store(next.time_since_epoch().count(), std::memory_order_relaxed);
+}
+
+void Monitor::progress(const Progress& p) {
+  const auto now = Clock::now();
+  const double dt = std::chrono::duration<double>(now - last_progress_).count();
+  if (progress_ == nullptr || dt < 1.0) return;
+  char line[200];
+  std::snprintf(line, sizeof line, "[ascat] %.0fs: states %zu, frontier %zu, transitions %zu (%.0f/s), memory %zu MiB\n",
+                p.seconds, p.states, p.frontier, p.transitions,
+                static_cast<double>(p.transitions - last_transitions_) / dt, resident() >> 20);
+  *progress_ << line << std::flush;
+  last_progress_ = now;
+  last_transitions_ = p.transitions;
+}
+
+void Monitor::progress_start(std::size_t transitions) {
+  last_progress_ = Clock::now();
+  last_transitions_ = transitions;
 }
 
 double Monitor::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }

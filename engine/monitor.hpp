@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstddef>
 #include <exception>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,11 +38,18 @@ private:
   std::string what_;
 };
 
+/// The figures of the progress line of a search.
+struct Progress {
+  double seconds = 0;  ///< of the search, over the runs before a resume too
+  std::size_t states = 0, frontier = 0, transitions = 0;
+};
+
 struct MonitorOptions {
   double time_limit = 0;                         ///< seconds from construction; 0: none
   std::size_t memory_limit_bytes = 0;            ///< resident bytes of the process; 0: default_memory_limit()
   const std::atomic<bool>* interrupt = nullptr;  ///< set by a SIGINT handler
   double checkpoint_every = 0;                   ///< seconds between checkpoint_due() signals; 0: never
+  std::ostream* progress = &std::cerr;           ///< where progress() writes; nullptr: nowhere
 };
 
 /// The memory limit used when none is given: the resident size now plus
@@ -96,6 +104,14 @@ public:
   /// interval of the options).
   void checkpoint_written(double next_in = -1);
 
+  /// The progress line, at most once a second since the last line or
+  /// progress_start(): time, states, frontier, transitions and their rate
+  /// since then, resident memory.
+  void progress(const Progress& p);
+  /// A search starts (or resumes) with `transitions` already counted: the
+  /// next line comes a second from now, its rate counted from these.
+  void progress_start(std::size_t transitions);
+
   std::size_t memory_limit() const { return memory_limit_; }
   bool default_memory() const { return default_memory_; }
   double time_limit() const { return time_limit_; }
@@ -117,6 +133,9 @@ private:
   std::atomic<std::size_t> reserve_{0};
   std::atomic<bool> checkpoint_due_{false};
   std::atomic<Clock::rep> next_checkpoint_{0};  ///< time_since_epoch().count()
+  std::ostream* progress_ = nullptr;
+  Clock::time_point last_progress_;
+  std::size_t last_transitions_ = 0;
   int statm_ = -1;  ///< /proc/self/statm, kept open (pread is cheaper than open/read/close)
   struct Watchdog;
   std::unique_ptr<Watchdog> watchdog_;

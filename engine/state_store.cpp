@@ -262,80 +262,45 @@ bool decode_integer_configuration(std::string_view b, std::size_t n, IntegerConf
   return true;
 }
 
-StateStore::StateStore() : offsets_{0}, slots_(1024, 0) {}
+StateStore::StateStore() : offsets_{0}, slots_(1024) {}
+
+std::uint64_t StateStore::hash_of(StateId id) const { return hash_bytes(encoding(id)); }
 
 std::pair<StateId, bool> StateStore::insert(std::string_view e) {
-  const std::size_t mask = slots_.size() - 1;
-  for (std::size_t i = hash_bytes(e) & mask;; i = (i + 1) & mask) {
-    const StateId s = slots_[i];
-    if (s == 0) {
-      const auto id = static_cast<StateId>(size());
-      arena_.insert(arena_.end(), e.begin(), e.end());
-      offsets_.push_back(arena_.size());
-      slots_[i] = id + 1;
-      // Keep the load below 1/2 so that probes stay short.
-      if (2 * size() > slots_.size()) grow();
-      return {id, true};
-    }
-    if (encoding(s - 1) == e) return {s - 1, false};
-  }
+  const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
+  if (slots_.at(slot) != IdTable::kEmpty) return {slots_.at(slot), false};
+  const auto id = static_cast<StateId>(size());
+  arena_.insert(arena_.end(), e.begin(), e.end());
+  offsets_.push_back(arena_.size());
+  slots_.set(slot, id);
+  // Keep the load below 1/2 so that probes stay short.
+  if (2 * size() > slots_.slots()) slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); });
+  return {id, true};
 }
 
 std::optional<StateId> StateStore::find(std::string_view e) const {
-  const std::size_t mask = slots_.size() - 1;
-  for (std::size_t i = hash_bytes(e) & mask;; i = (i + 1) & mask) {
-    const StateId s = slots_[i];
-    if (s == 0) return std::nullopt;
-    if (encoding(s - 1) == e) return s - 1;
-  }
-}
-
-void StateStore::grow() {
-  std::vector<StateId> next(slots_.size() * 2, 0);
-  const std::size_t mask = next.size() - 1;
-  for (StateId id = 0; id < size(); ++id) {
-    std::size_t i = hash_bytes(encoding(id)) & mask;
-    while (next[i] != 0) i = (i + 1) & mask;
-    next[i] = id + 1;
-  }
-  slots_.swap(next);
+  const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
+  if (slots_.at(slot) == IdTable::kEmpty) return std::nullopt;
+  return slots_.at(slot);
 }
 
 std::size_t StateStore::memory_bytes() const {
-  return arena_.capacity() + offsets_.capacity() * sizeof(std::uint64_t) + slots_.capacity() * sizeof(StateId);
+  return arena_.capacity() + offsets_.capacity() * sizeof(std::uint64_t) + slots_.bytes();
 }
 
 std::size_t StateStore::insert_growth(std::size_t length) const {
   std::size_t bytes = 0;
   if (arena_.size() + length > arena_.capacity()) bytes += std::max(2 * arena_.size(), arena_.size() + length);
   if (offsets_.size() == offsets_.capacity()) bytes += 2 * offsets_.capacity() * sizeof(std::uint64_t);
-  if (2 * (size() + 1) > slots_.size()) bytes += 2 * slots_.size() * sizeof(StateId);
+  if (2 * (size() + 1) > slots_.slots()) bytes += 2 * slots_.slots() * sizeof(StateId);
   return bytes;
 }
 
 void StateStore::truncate(std::size_t n) {
   assert(n >= 1 && n <= size());
-  const std::size_t mask = slots_.size() - 1;
-  // Last inserted first, each by backward-shift deletion: the table is then
-  // exactly what it was before these insertions (when it did not grow).
-  for (std::size_t id = size(); id-- > n;) {
-    std::size_t i = hash_bytes(encoding(static_cast<StateId>(id))) & mask;
-    while (slots_[i] != id + 1) i = (i + 1) & mask;
-    for (std::size_t j = i;;) {
-      slots_[i] = 0;
-      std::size_t k;
-      do {
-        j = (j + 1) & mask;
-        if (slots_[j] == 0) goto erased;
-        k = hash_bytes(encoding(slots_[j] - 1)) & mask;
-        // The entry at j may fill the hole at i unless its home k lies
-        // cyclically in ]i, j].
-      } while (i <= j ? (i < k && k <= j) : (i < k || k <= j));
-      slots_[i] = slots_[j];
-      i = j;
-    }
-  erased:;
-  }
+  // Last inserted first: the table is then exactly what it was before
+  // these insertions (when it did not grow).
+  for (std::size_t id = size(); id-- > n;) slots_.erase(static_cast<StateId>(id), [this](StateId i) { return hash_of(i); });
   arena_.resize(offsets_[n]);
   offsets_.resize(n + 1);
 }
@@ -356,16 +321,12 @@ bool StateStore::load(CheckpointReader& in) {
   offsets_ = std::move(offsets);
   // The table size an uninterrupted run would have: doubled from 1024
   // while the load exceeds 1/2.
-  std::size_t slots = 1024;
-  while (2 * size() > slots) slots *= 2;
-  slots_.assign(slots, 0);
-  const std::size_t mask = slots - 1;
+  slots_.reset(size(), 1024);
   for (StateId id = 0; id < size(); ++id) {
-    std::size_t i = hash_bytes(encoding(id)) & mask;
-    for (; slots_[i] != 0; i = (i + 1) & mask) {
-      if (encoding(slots_[i] - 1) == encoding(id)) return false;
-    }
-    slots_[i] = id + 1;
+    const std::string_view e = encoding(id);
+    const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId other) { return encoding(other) == e; });
+    if (slots_.at(slot) != IdTable::kEmpty) return false;
+    slots_.set(slot, id);
   }
   return true;
 }

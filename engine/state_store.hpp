@@ -4,6 +4,7 @@
 /// exact byte strings in one arena, with ids handed out in insertion order
 /// (Storm's split: the store knows nothing of the model).
 
+#include "engine/id_table.hpp"
 #include "geometry/canonical_form.hpp"
 #include "geometry/configuration.hpp"
 #include "geometry/integer_configuration.hpp"
@@ -87,10 +88,10 @@ public:
   bool load(CheckpointReader& in);
 
 private:
-  void grow();
+  std::uint64_t hash_of(StateId id) const;
   std::vector<std::uint8_t> arena_;
   std::vector<std::uint64_t> offsets_;
-  std::vector<StateId> slots_;  // id + 1; 0 is empty
+  IdTable slots_;  ///< the ids, hashed by their encodings
 };
 
 }  // namespace ascat

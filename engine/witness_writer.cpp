@@ -1,10 +1,7 @@
 #include "engine/witness_writer.hpp"
 
 #include "engine/concrete_path.hpp"
-#include "engine/model_rules.hpp"
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/strong_components.hpp>
+#include "engine/strong_components.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -12,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace ascat {
 
@@ -25,9 +23,9 @@ using Choice = std::map<StateId, std::vector<std::size_t>>;
 /// True when the chosen actions, over their own states, are closed and
 /// strongly connected.
 bool strongly_connected(const GameGraph& g, const Choice& ch) {
-  std::map<StateId, std::size_t> index;
-  for (const auto& [s, _] : ch) index.emplace(s, index.size());
-  boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS> bg(index.size());
+  std::map<StateId, std::uint32_t> index;
+  for (const auto& [s, _] : ch) index.emplace(s, static_cast<std::uint32_t>(index.size()));
+  ActionGraph listed;
   for (const auto& [s, acts] : ch) {
     for (std::size_t j : acts) {
       const auto a = g.first_action(s) + j;
@@ -35,12 +33,14 @@ bool strongly_connected(const GameGraph& g, const Choice& ch) {
         poll_stop();
         const auto it = index.find(g.targets[t]);
         if (it == index.end()) return false;
-        boost::add_edge(index[s], it->second, bg);
+        listed.add_target(it->second);
       }
+      listed.end_action();
     }
+    listed.end_vertex();
   }
-  std::vector<int> comp(index.size());
-  return boost::strong_components(bg, comp.data()) == 1;
+  std::vector<std::uint32_t> component(index.size());
+  return strong_components(listed.view(), component) == 1;
 }
 
 /// Reverse breadth-first distances to `target` over the kept actions of the
@@ -149,77 +149,46 @@ Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<S
   return ch;
 }
 
-Json similarity_ref(std::size_t state, const Similarity& m) { return Json{{"state", state}, {"map", to_json(m)}}; }
+/// Transitions of the listing: source, target, |a|^2 of the map onto the target.
+using ScaledEdges = std::vector<std::tuple<StateId, StateId, Rational>>;
 
-}  // namespace
-
-Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t component, const Configuration& start,
-                     const Model& model, const Algorithm& algorithm, const Json& stats) {
-  const GameGraph& g = ex.graph();
-  const std::vector<StateId>& states = ec.components[component];
-  Witness w;
-
-  Choice ch = minimise(g, ec, states);
-  w.minimised = strongly_connected(g, ch);
-  if (!w.minimised) {
-    // Fall back to the whole maximal end component: closed and strongly
-    // connected by construction.
-    ch.clear();
-    for (StateId s : states) {
-      poll_stop();
-      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
-        if (ec.action_kept[a]) ch[s].push_back(a - g.first_action(s));
-      }
-    }
-  }
-
-  // Listed ids: 0.. in increasing explorer id.
-  std::map<StateId, std::size_t> id;
-  for (const auto& [s, _] : ch) id.emplace(s, id.size());
-
-  Json jstates = Json::array(), jstrategy = Json::array();
-  // Squared scale potential of each listed state relative to the first one,
-  // to find the loop scale and check that no loop shrinks.
-  std::map<StateId, Rational> sigma{{ch.begin()->first, Rational(1)}};
-  std::vector<std::tuple<StateId, StateId, Rational>> edges;
+/// The listed states and the strategy of `ch` into `c` (listed ids `id`),
+/// every action with its whole distribution and the maps onto the listed
+/// successors; every transition into `edges`.  Returns the number of actions.
+std::size_t list_choice(const Explorer& ex, const Choice& ch, const std::map<StateId, std::size_t>& id,
+                        Certificate& c, ScaledEdges& edges) {
+  std::size_t actions = 0;
   for (const auto& [s, acts] : ch) {
     poll_stop();
-    jstates.push_back(Json{{"id", id[s]}, {"robots", to_json(ex.state(s))}});
+    c.states.push_back({id.at(s), ex.state(s)});
+    StrategyEntry& entry = c.strategy.emplace_back();
+    entry.state = id.at(s);
     const std::vector<ExpandedAction> listed = ex.expand_stored(s);
-    Json jacts = Json::array();
     for (std::size_t j : acts) {
       const ExpandedAction& ea = listed[j];
-      Json ja;
       if (const auto* lc = std::get_if<LookCompute>(&ea.action.step)) {
-        ja = Json{{"kind", "compute"}, {"robot", lc->robot}, {"frame", to_json(lc->frame)}};
-        Json outs = Json::array();
+        ComputeAction ca{*lc, {}};
         for (std::size_t t = 0; t < ea.action.outcomes.size(); ++t) {
           const GeneratedOutcome& o = ea.action.outcomes[t];
-          outs.push_back(Json{{"probability", to_json(o.probability)},
-                              {"destination", to_json(o.destination)},
-                              {"coins", count_to_json(o.coins)},
-                              {"next", similarity_ref(id.at(*ea.targets[t]), ea.maps[t])}});
+          ca.outcomes.push_back({{o.probability, o.destination, count_to_json(o.coins)}, {id.at(*ea.targets[t]), ea.maps[t]}});
           edges.emplace_back(s, *ea.targets[t], ea.maps[t].scale2());
         }
-        ja["outcomes"] = std::move(outs);
+        entry.actions.push_back(std::move(ca));
       } else {
-        const auto& mv = std::get<MoveStep>(ea.action.step);
-        ja = Json{{"kind", "move"},
-                  {"robot", mv.robot},
-                  {"to", to_json(mv.to)},
-                  {"interrupt", mv.interrupt == Interrupt::yes},
-                  {"next", similarity_ref(id.at(*ea.targets[0]), ea.maps[0])}};
+        entry.actions.push_back(MoveAction{std::get<MoveStep>(ea.action.step), {id.at(*ea.targets[0]), ea.maps[0]}});
         edges.emplace_back(s, *ea.targets[0], ea.maps[0].scale2());
       }
-      jacts.push_back(std::move(ja));
-      ++w.actions;
+      ++actions;
     }
-    jstrategy.push_back(Json{{"state", id[s]}, {"actions", std::move(jacts)}});
   }
-  w.states = ch.size();
+  return actions;
+}
 
-  // Propagate the potentials; an inconsistent edge is a loop that shrinks or
-  // grows, whose factor is reported.
+/// Sets w.loop_scale2 and w.scale_consistent: squared scale potentials
+/// relative to state `root` are propagated along `edges`; an inconsistent
+/// edge is a loop that shrinks or grows, whose factor is reported.
+void measure_loop_scale(const ScaledEdges& edges, StateId root, Witness& w) {
+  std::map<StateId, Rational> sigma{{root, Rational(1)}};
   for (bool grew = true; grew;) {
     grew = false;
     poll_stop();
@@ -234,36 +203,67 @@ Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t co
       break;
     }
   }
+}
 
-  // Shortest prefix: breadth-first over every explored action from state 0.
-  std::set<StateId> listed_states;
-  for (const auto& [s, _] : ch) listed_states.insert(s);
-  const StateId hit = *nearest_state(g, [&](StateId s) { return listed_states.count(s) > 0; });
-  ConcretePath cp = concrete_path(ex, model, start, hit);
-  Json prefix = std::move(cp.steps);
-  const Similarity m = cp.map;
-  const std::size_t path_size = prefix.size();
-  w.prefix_steps = path_size;
+/// The chosen actions of good component `component`: a minimised listing
+/// when it is closed and strongly connected (w.minimised), else every kept
+/// action of the component.
+Choice choose(const GameGraph& g, const EndComponents& ec, std::size_t component, Witness& w) {
+  const std::vector<StateId>& states = ec.components[component];
+  Choice ch = minimise(g, ec, states);
+  w.minimised = strongly_connected(g, ch);
+  if (w.minimised) return ch;
+  // Fall back to the whole maximal end component: closed and strongly
+  // connected by construction.
+  ch.clear();
+  for (StateId s : states) {
+    poll_stop();
+    for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+      if (ec.action_kept[a]) ch[s].push_back(a - g.first_action(s));
+    }
+  }
+  return ch;
+}
 
-  AlgorithmSpec spec = algorithm.spec();
-  Json params = Json::object();
-  for (const auto& [k, v] : spec.params) params[k] = v;
-  Json doc;
-  doc["format"] = "ascat-witness/1";
-  doc["model"] = model_to_json(model, static_cast<int>(start.size()));
-  doc["algorithm"] = Json{{"name", spec.name}, {"params", params}};
-  doc["initial"] = to_json(start);
-  doc["prefix"] = std::move(prefix);
-  doc["entry"] = similarity_ref(id.at(hit), m);
-  doc["states"] = std::move(jstates);
-  doc["strategy"] = std::move(jstrategy);
-  Json st = stats;
-  st["listed_states"] = w.states;
-  st["listed_actions"] = w.actions;
-  st["minimised"] = w.minimised;
-  st["loop_scale_squared"] = to_json(w.loop_scale2);
-  doc["stats"] = std::move(st);
-  w.document = std::move(doc);
+}  // namespace
+
+Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t component, const Configuration& start,
+                     const Model& model, const Algorithm& algorithm, const Json& stats) {
+  const GameGraph& g = ex.graph();
+  Witness w;
+  const Choice ch = choose(g, ec, component, w);
+
+  // Listed ids: 0.. in increasing explorer id.
+  std::map<StateId, std::size_t> id;
+  for (const auto& [s, _] : ch) id.emplace(s, id.size());
+
+  Certificate c;
+  c.model = model;
+  c.robots = static_cast<int>(start.size());
+  c.algorithm = algorithm.spec();
+  c.initial = start;
+  ScaledEdges edges;
+  w.actions = list_choice(ex, ch, id, c, edges);
+  w.states = ch.size();
+  measure_loop_scale(edges, ch.begin()->first, w);
+
+  // Shortest prefix: breadth-first over every explored action from state 0,
+  // replayed on the concrete start (concrete_path() spells its steps as the
+  // format does; they are read back into the certificate).
+  const StateId hit = *nearest_state(g, [&](StateId s) { return ch.count(s) > 0; });
+  const ConcretePath cp = concrete_path(ex, model, start, hit);
+  for (std::size_t i = 0; i < cp.steps.size(); ++i) {
+    c.prefix.push_back(prefix_step_from_json(cp.steps[i], c.robots, "prefix[" + std::to_string(i) + "]"));
+  }
+  w.prefix_steps = c.prefix.size();
+  c.entry = {id.at(hit), cp.map};
+
+  c.stats = stats;
+  c.stats["listed_states"] = w.states;
+  c.stats["listed_actions"] = w.actions;
+  c.stats["minimised"] = w.minimised;
+  c.stats["loop_scale_squared"] = to_json(w.loop_scale2);
+  w.document = certificate_to_json(c);
   return w;
 }
 

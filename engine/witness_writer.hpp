@@ -3,18 +3,19 @@
 /// Writes the certificate (`ascat-witness/1`, docs/certificates.md) of a good end
 /// component: a small closed, strongly connected sub-component with a shared
 /// location and a compute of every robot, and a shortest positive-
-/// probability prefix into it from the start.
+/// probability prefix into it from the start.  It builds a Certificate
+/// (engine/certificate.hpp) and writes it with certificate_to_json().
 
+#include "engine/certificate.hpp"
 #include "engine/end_components.hpp"
 #include "engine/explorer.hpp"
-#include "engine/json_io.hpp"
 
 #include <optional>
 
 namespace ascat {
 
 struct Witness {
-  Json document;
+  Json document;                   ///< certificate_to_json() of the certificate built
   std::size_t states = 0;          ///< listed states
   std::size_t actions = 0;         ///< listed actions
   std::size_t prefix_steps = 0;

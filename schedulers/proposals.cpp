@@ -2,8 +2,10 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/segment.hpp"
+#include "schedulers/proposal_kinds.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 namespace ascat {
@@ -54,51 +56,24 @@ std::vector<Point> points_of_interest(const Configuration& c, ProposalSet set) {
 std::vector<Frame> propose_frames(const Configuration& c, const Model& m, const Algorithm& a, int k,
                                   const ProposalOptions& o, const Expansion& e) {
   const Point p = c[static_cast<std::size_t>(k)].l;
-  const bool line = m.dimension == 1;
-  std::vector<Frame> frames{Frame::identity()};
   const View identity_view = view_of(c, m, k, Frame::identity());
-  if (a.frame_invariant(identity_view)) return frames;
-  // Destinations under the identity frame.  For a blind robot (and for any
-  // view that a frame does not change) the frame z sends the local point u
-  // to p + z u, so z = (t - p)/u puts that outcome exactly on t.
-  std::vector<Point> us;
-  for (const Distribution& d : a.alternatives(identity_view, e)) {
-    for (const Outcome& out : d.outcomes) {
-      if (!out.destination.is_zero()) us.push_back(out.destination);
-    }
-  }
-  std::sort(us.begin(), us.end());
-  us.erase(std::unique(us.begin(), us.end()), us.end());
-  for (const Point& t : points_of_interest(c, o.set)) {
-    if (t == p) continue;
-    for (const Point& u : us) {
-      frames.push_back({(t - p) / u, Handedness::direct});
-      if (!line) frames.push_back({(t - p) / conj(u), Handedness::mirrored});
-    }
-  }
-  if (o.set == ProposalSet::extended) {
-    const std::size_t base = frames.size();
-    const Point turns[3] = {{Rational(0), Rational(1)}, {Rational(-1), Rational(0)}, {Rational(0), Rational(-1)}};
-    for (std::size_t i = 0; i < base; ++i) {
-      const Frame f = frames[i];
-      for (int t = 0; t < 3; ++t) {
-        if (line && t != 1) continue;
-        frames.push_back({f.z * turns[t], f.handedness});
-      }
-    }
-    if (!line) {
-      const std::size_t now = frames.size();
-      for (std::size_t i = 0; i < now; ++i) {
-        Frame f = frames[i];
-        f.handedness = f.mirrored() ? Handedness::direct : Handedness::mirrored;
-        frames.push_back(f);
-      }
-    }
-    const std::size_t now = frames.size();
-    for (const Rational& s : o.scales) {
-      for (std::size_t i = 0; i < now; ++i) frames.push_back({s * frames[i].z, frames[i].handedness});
-    }
-  }
+  if (a.frame_invariant(identity_view)) return {Frame::identity()};
+  const std::vector<Point> us = coincidence_destinations(a.alternatives(identity_view, e));
+  FrameLayout layout;
+  layout.plane = m.dimension == 2;
+  layout.extended = o.set == ProposalSet::extended;
+  layout.scales = 1 + o.scales.size();
+  layout.destinations = us.size();
+  // Each kind's factor once; a coincidence frame is its factor times t - p.
+  std::vector<std::optional<Frame>> factors(layout.kinds());
+  const std::vector<Point> targets = points_of_interest(c, o.set);
+  std::vector<Frame> frames;
+  for_each_frame_kind(layout, targets.size(), [&](std::size_t t) { return targets[t] == p; },
+                      [&](const FrameKind& kind, std::size_t t) {
+                        std::optional<Frame>& f = factors[frame_kind_index(layout, kind)];
+                        if (!f) f = frame_factor(layout, kind, us, o.scales);
+                        frames.push_back(t == kNoTarget ? *f : Frame{f->z * (targets[t] - p), f->handedness});
+                      });
   dedupe_stable(frames, [](const Frame& f) { return std::make_pair(f.z, f.handedness); });
   return frames;
 }
@@ -114,17 +89,12 @@ std::vector<MoveStep> propose_moves(const Configuration& c, const Model& m, int 
       if (f > 0 && f < 1) stops.push_back(r.l + f * (r.d - r.l));
     }
   }
-  std::sort(stops.begin() + 1, stops.end(), [&](const Point& a, const Point& b) {
-    return dist2(r.l, a) < dist2(r.l, b);
-  });
-  dedupe_stable(stops, [](const Point& p) { return p; });
   std::vector<MoveStep> moves;
-  for (const Point& s : stops) {
-    const bool before_d = s != r.d;
-    if (sgn(m.min_move) > 0 && before_d && dist2(r.l, s) < m.min_move * m.min_move) continue;
-    moves.push_back({k, s, Interrupt::no});
-    if (m.flexible() && before_d) moves.push_back({k, s, Interrupt::yes});
-  }
+  const Rational min2 = m.min_move * m.min_move;
+  for_each_move(
+      stops, m.flexible(), [&](const Point& a, const Point& b) { return dist2(r.l, a) < dist2(r.l, b); },
+      [&](const Point& s) { return sgn(m.min_move) > 0 && dist2(r.l, s) < min2; },
+      [&](const Point& s, Interrupt i) { moves.push_back({k, s, i}); });
   return moves;
 }
 

@@ -293,6 +293,13 @@ TEST_F(BadInput, OutcomesErrorsNameTheOption) {
   }
 }
 
+TEST_F(BadInput, ParameterTheAlgorithmDoesNotTakeIsRejected) {
+  expect_bad("search --algorithm alg2 --u alternating --robots 3 --quiet --witness " + io("w.json"),
+             "--u is not a parameter of algorithm 'alg2' (it takes none");
+  expect_bad(simulate("--algorithm dp09 --outcomes 1:0,0"),
+             "--outcomes is not a parameter of algorithm 'dp09' (it takes --candidates");
+}
+
 TEST_F(BadInput, OversizedStackIsBlamedOnStartBeforeAnyRobotIsBuilt) {
   // Ten stacks of 999999 robots would take gigabytes if they were built
   // before being counted.  Under a 1 GiB address space such a build ends in

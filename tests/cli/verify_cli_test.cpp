@@ -6,6 +6,7 @@
 #include "engine/certificate_check.hpp"
 #include "engine/json_io.hpp"
 #include "tests/support/certificate_mutants.hpp"
+#include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,28 +19,21 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
+using ascat::test::data_path;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path data_file(const std::string& name) { return fs::path(ASCAT_SOURCE_DIR) / "tests" / "data" / name; }
+std::string slurp(const fs::path& p) { return ascat::test::file_text(p.string()); }
 
 // A hand-derived valid certificate, tests/data/table-stop-halfway.json
 // (certificate T of tests/engine/certificate_check_test.cpp): the table
 // algorithm {1/2: stay, 1/2: local 1} on the line.  with_probability()
 // replaces the probability of the second outcome of the first compute.
 std::string with_probability(const std::string& p) {
-  ascat::Json doc = ascat::Json::parse(slurp(data_file("table-stop-halfway.json")));
+  ascat::Json doc = ascat::test::data_json("table-stop-halfway.json");
   doc["strategy"][0]["actions"][0]["outcomes"][1]["probability"] = p;
   return doc.dump(2);
 }
@@ -124,7 +118,7 @@ TEST_F(VerifyCli, HelpNamesTheOperand) {
 
 // -- hostile input files (golden) ------------------------------------------------
 
-std::string alg1_certificate() { return slurp(data_file("alg1-alternating-3.json")); }
+std::string alg1_certificate() { return ascat::test::data_file("alg1-alternating-3.json"); }
 
 /// The alg1 certificate with its first `"key": value` member replaced.
 std::string with_member(const std::string& key, const std::string& value) {
@@ -136,7 +130,7 @@ std::string with_member(const std::string& key, const std::string& value) {
 }
 
 TEST_F(VerifyCli, CertificateFromSearchIsValid) {
-  const Result r = verify("'" + data_file("alg1-alternating-3.json").string() + "'");
+  const Result r = verify("'" + data_path("alg1-alternating-3.json") + "'");
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_EQ(r.out, "VALID\n");
 }
@@ -223,18 +217,17 @@ bool catches_sigint(pid_t pid) {
 
 TEST_F(VerifyCli, CtrlCStopsWithStatus130) {
   // A certificate whose check takes seconds: a prefix of 200 000 computes
-  // that draw "stay".  Its end does not matter: the run is interrupted.
-  std::string text = R"({"format": "ascat-witness/1",
-    "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none", "moves": "rigid", "min_move": "0"},
-    "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
-    "initial": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}],
-    "prefix": [)";
-  const std::string step =
-      R"({"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcome": {"probability": "1/2", "destination": "0,0"}})";
-  for (int i = 0; i < 200000; ++i) text += (i ? ",\n" : "") + step;
-  text += R"(], "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
-    "states": [{"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}]}], "strategy": []})";
-  const fs::path cert = write("long.json", text);
+  // that draw "stay", by robot 0, idle at the start of
+  // tests/data/table-no-shared-location.json.  Its end does not matter: the
+  // run is interrupted.
+  ascat::Json doc = ascat::test::data_json("table-no-shared-location.json");
+  const ascat::Json step{{"kind", "compute"},
+                         {"robot", 0},
+                         {"frame", ascat::Json{{"z", "1,0"}, {"mirror", false}}},
+                         {"outcome", ascat::Json{{"probability", "1/2"}, {"destination", "0,0"}}}};
+  doc["prefix"] = ascat::Json::array();
+  for (int i = 0; i < 200000; ++i) doc["prefix"].push_back(step);
+  const fs::path cert = write("long.json", doc.dump());
   const fs::path err = dir_ / "ctrl-c.stderr";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
@@ -273,7 +266,7 @@ TEST_F(VerifyCli, MutantExitStatusMatchesTheChecker) {
     const ascat::test::Mutant& m = all[i];
     int expected = 0;
     try {
-      expected = ascat::check_certificate(ascat::parse_json(m.text, "mutant")).valid ? 0 : 1;
+      expected = ascat::check_certificate(ascat::certificate_from_json(ascat::parse_json(m.text, "mutant"))).valid ? 0 : 1;
     } catch (const ascat::InputError&) {
       expected = 2;
     }

@@ -1,30 +1,33 @@
-// The certificate checker on hand-built certificates: one valid certificate
-// derived by hand (table algorithm on the line), and mutated copies, each
-// rejected for its own reason; the ranges of integer fields; and every
-// systematic mutant (tests/support/certificate_mutants.hpp) of a certificate
-// that `ascat search` wrote (tests/data/alg1-alternating-3.json).
+// The certificate checker on hand-built certificates (tests/data/): one
+// valid certificate derived by hand (table algorithm on the line), and
+// mutated copies, each rejected for its own reason; and every systematic
+// mutant (tests/support/certificate_mutants.hpp) of a certificate that
+// `ascat search` wrote (tests/data/alg1-alternating-3.json).  Reading, with
+// its messages for malformed fields, is tested in certificate_test.cpp.
 #include "engine/certificate_check.hpp"
 
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 #include "tests/support/certificate_mutants.hpp"
+#include "tests/support/input_error.hpp"
+#include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <set>
-#include <sstream>
-#include <stdexcept>
 
 namespace ascat {
 namespace {
 
+using test::data_file;
+
 // ---------------------------------------------------------------------------
-// Certificate V: table algorithm {1/2: stay, 1/2: local 1}, the line, blind,
-// no multiplicity, rigid, min_move 0, two robots.
+// Certificate V, tests/data/table-hand-built.json: table algorithm
+// {1/2: stay, 1/2: local 1}, the line, blind, no multiplicity, rigid,
+// min_move 0, two robots.
 //
 //   S0 = [0 | 1]            r0 computes, frame z = 1:
 //                             0 -> S0 (id);  1 -> [0->1 | 1] = S1 (id)
@@ -36,55 +39,7 @@ namespace {
 //
 // Prefix from [3 | 3]: r1 computes with z = 2 and draws local 1 (d = 5),
 // moves to 5; (w - 3)/2 sends [3 | 5] onto S0.
-const char* const kValid = R"({
-  "format": "ascat-witness/1",
-  "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none",
-            "moves": "rigid", "min_move": "0"},
-  "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
-  "initial": [{"l": "3,0", "d": "3,0"}, {"l": "3,0", "d": "3,0"}],
-  "prefix": [
-    {"kind": "compute", "robot": 1, "frame": {"z": "2,0", "mirror": false},
-     "outcome": {"probability": "1/2", "destination": "1,0", "coins": 1}},
-    {"kind": "move", "robot": 1, "to": "5,0", "interrupt": false}
-  ],
-  "entry": {"state": 0, "map": {"a": "1/2,0", "b": "-3/2,0", "mirror": false}},
-  "states": [
-    {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}]},
-    {"id": 1, "robots": [{"l": "0,0", "d": "1,0"}, {"l": "1,0", "d": "1,0"}]},
-    {"id": 2, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 3, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "-1,0"}]},
-    {"id": 4, "robots": [{"l": "0,0", "d": "1,0"}, {"l": "0,0", "d": "0,0"}]}
-  ],
-  "strategy": [
-    {"state": 0, "actions": [
-      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
-        {"probability": "1/2", "destination": "0,0", "coins": 1,
-         "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-        {"probability": "1/2", "destination": "1,0", "coins": 1,
-         "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
-    {"state": 1, "actions": [
-      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
-       "next": {"state": 2, "map": {"a": "1,0", "b": "-1,0", "mirror": false}}}]},
-    {"state": 2, "actions": [
-      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
-        {"probability": "1/2", "destination": "0,0",
-         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-        {"probability": "1/2", "destination": "1,0",
-         "next": {"state": 4, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
-      {"kind": "compute", "robot": 1, "frame": {"z": "-1,0", "mirror": false}, "outcomes": [
-        {"probability": "1/2", "destination": "0,0",
-         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-        {"probability": "1/2", "destination": "1,0",
-         "next": {"state": 3, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
-    {"state": 3, "actions": [
-      {"kind": "move", "robot": 1, "to": "-1,0", "interrupt": false,
-       "next": {"state": 0, "map": {"a": "-1,0", "b": "0,0", "mirror": true}}}]},
-    {"state": 4, "actions": [
-      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
-       "next": {"state": 0, "map": {"a": "-1,0", "b": "1,0", "mirror": false}}}]}
-  ],
-  "stats": {"built": "by hand"}
-})";
+Json valid() { return test::data_json("table-hand-built.json"); }
 
 // Certificate T (same algorithm and model), tests/data/table-stop-halfway.json
 // (which tests/cli/verify_cli_test.cpp uses too): a non-reaching move in a
@@ -94,57 +49,20 @@ const char* const kValid = R"({
 //   T2 = [1->2 | 0]     r0 moves to 2: T3
 //   T3 = [2 | 0]        r1 computes, z = 2: 0 -> T3; 1 -> [2 | 0->2] = T4
 //   T4 = [2 | 0->2]     r1 moves to 2: [2 | 2] --(w - 2)--> T0
-std::string data_file(const std::string& name) {
-  const std::string path = std::string(ASCAT_SOURCE_DIR) + "/tests/data/" + name;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("missing test data " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+Json stop_halfway() { return test::data_json("table-stop-halfway.json"); }
+
+// Certificate Q, tests/data/alg1-not-strongly-connected.json: alg1 with
+// u = alternating in the plane (blind, weak local, rigid).  r0 at a shared
+// location draws (1,0) w.p. 2/3 or (0,1) w.p. 1/3; the second is turned back
+// by the map w -> -i w.  Then r0 walks away and both robots, alone, stay for
+// ever: this part is not strongly connected (alternating u needs more
+// robots), which is the reason a correct listing of the distribution gets.
+Json alg1() { return test::data_json("alg1-not-strongly-connected.json"); }
+
+/// Reads and checks a document, as `ascat verify` does.
+CheckResult check(const Json& doc, const CheckOptions& options = {}) {
+  return check_certificate(certificate_from_json(doc), options);
 }
-
-Json stop_halfway() { return Json::parse(data_file("table-stop-halfway.json")); }
-
-// Certificate Q: alg1 with u = alternating in the plane (blind, weak local,
-// rigid).  r0 at a shared location draws (1,0) w.p. 2/3 or (0,1) w.p. 1/3;
-// the second is turned back by the map w -> -i w.  Then r0 walks away and
-// both robots, alone, stay for ever: this part is not strongly connected
-// (alternating u needs more robots), which is the reason a correct listing
-// of the distribution gets.
-const char* const kAlg1 = R"({
-  "format": "ascat-witness/1",
-  "model": {"dimension": 2, "robots": 2, "vision": false, "multiplicity": "weak-local",
-            "moves": "rigid", "min_move": "0"},
-  "algorithm": {"name": "alg1", "params": {"u": "alternating"}},
-  "initial": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}],
-  "prefix": [],
-  "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
-  "states": [
-    {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 1, "robots": [{"l": "0,0", "d": "1,0"}, {"l": "0,0", "d": "0,0"}]},
-    {"id": 2, "robots": [{"l": "1,0", "d": "1,0"}, {"l": "0,0", "d": "0,0"}]}
-  ],
-  "strategy": [
-    {"state": 0, "actions": [
-      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
-        {"probability": "2/3", "destination": "1,0",
-         "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-        {"probability": "1/3", "destination": "0,1",
-         "next": {"state": 1, "map": {"a": "0,-1", "b": "0,0", "mirror": false}}}]}]},
-    {"state": 1, "actions": [
-      {"kind": "move", "robot": 0, "to": "1,0", "interrupt": false,
-       "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
-    {"state": 2, "actions": [
-      {"kind": "compute", "robot": 0, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
-        {"probability": "1", "destination": "0,0",
-         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
-      {"kind": "compute", "robot": 1, "frame": {"z": "0,1", "mirror": true}, "outcomes": [
-        {"probability": "1", "destination": "0,0",
-         "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]}
-  ]
-})";
-
-Json parse(const char* text) { return Json::parse(text); }
 
 // Json paths into the certificates above.
 Json& action(Json& doc, std::size_t state, std::size_t a) { return doc["strategy"][state]["actions"][a]; }
@@ -163,18 +81,13 @@ Json& action(Json& doc, std::size_t state, std::size_t a) { return doc["strategy
 }
 
 std::string input_error(const Json& doc) {
-  try {
-    check_certificate(doc);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return test::input_error([&] { check(doc); });
 }
 
 // ---------------------------------------------------------------------------
 
 TEST(CertificateCheck, HandBuiltTableCertificateIsValid) {
-  const CheckResult r = check_certificate(parse(kValid));
+  const CheckResult r = check(valid());
   EXPECT_TRUE(accepted(r));
   EXPECT_EQ(r.states, 5u);
   EXPECT_EQ(r.actions, 6u);
@@ -183,97 +96,108 @@ TEST(CertificateCheck, HandBuiltTableCertificateIsValid) {
   EXPECT_FALSE(r.notes.empty());
 }
 
+TEST(CertificateCheck, TheDocumentedExampleIsTheFixtureAndIsValid) {
+  const std::string docs = test::file_text(std::string(ASCAT_SOURCE_DIR) + "/docs/certificates.md");
+  const std::string marker = "<!-- example certificate: tests/data/table-move-prefix.json -->\n```json\n";
+  const std::size_t at = docs.find(marker);
+  ASSERT_NE(at, std::string::npos) << "docs/certificates.md has no example";
+  const std::size_t begin = at + marker.size();
+  const Json example = Json::parse(docs.substr(begin, docs.find("```", begin) - begin));
+  EXPECT_EQ(example, test::data_json("table-move-prefix.json"));
+  EXPECT_TRUE(accepted(check(example)));
+}
+
 TEST(CertificateCheck, ValidAlsoWithPositiveMinMoveWhenEveryMoveReachesItsDestination) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["model"]["min_move"] = "1";
   // The prefix move 3 -> 5 and every listed move reach their destination.
-  EXPECT_TRUE(accepted(check_certificate(doc)));
+  EXPECT_TRUE(accepted(check(doc)));
 }
 
 TEST(CertificateCheck, AlteredProbabilitySummingToOneDiffersFromTheAlgorithm) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 0, 0)["outcomes"][0]["probability"] = "1/3";
   action(doc, 0, 0)["outcomes"][1]["probability"] = "2/3";
-  const CheckResult r = check_certificate(doc);
+  const CheckResult r = check(doc);
   EXPECT_TRUE(rejected_with(r, "state 0, action 0 (compute, robot 0): outcomes differ from the algorithm's distribution"));
 }
 
 TEST(CertificateCheck, AlteredProbabilityNotSummingToOne) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 2, 1)["outcomes"][1]["probability"] = "1/3";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 2, action 1 (compute, robot 1): outcome probabilities sum to 5/6"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 2, action 1 (compute, robot 1): outcome probabilities sum to 5/6"));
 }
 
 TEST(CertificateCheck, AlteredDestinationDiffersFromTheAlgorithm) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 0, 0)["outcomes"][1]["destination"] = "2,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
 }
 
 TEST(CertificateCheck, UnmergedDestinationsAreRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 0, 0)["outcomes"][1]["destination"] = "0,0";
   action(doc, 0, 0)["outcomes"][1]["next"]["state"] = 0;
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "have the same destination 0,0"));
+  EXPECT_TRUE(rejected_with(check(doc), "have the same destination 0,0"));
 }
 
 TEST(CertificateCheck, AlteredMapIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 1, 0)["next"]["map"]["b"] = "-2,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc),
+  EXPECT_TRUE(rejected_with(check(doc),
                             "state 1, action 0 (move, robot 0): map does not send the successor onto state 2"));
 }
 
 TEST(CertificateCheck, AlteredOutcomeMapIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   // Mirroring is the identity on the line, but a scale of 2 is not.
   action(doc, 2, 1)["outcomes"][1]["next"]["map"]["a"] = "2,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc),
+  EXPECT_TRUE(rejected_with(check(doc),
                             "state 2, action 1 (compute, robot 1), outcome 1: map does not send the successor onto state 3"));
 }
 
 TEST(CertificateCheck, AlteredEntryMapIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["entry"]["map"]["b"] = "-3,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "entry: entry.map does not send the successor onto state 0"));
+  EXPECT_TRUE(rejected_with(check(doc), "entry: entry.map does not send the successor onto state 0"));
 }
 
 TEST(CertificateCheck, StopOutsideTheSegmentIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 1, 0)["to"] = "3/2,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 1, action 0 (move, robot 0): robot 0 stops at 3/2,0, outside"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 1, action 0 (move, robot 0): robot 0 stops at 3/2,0, outside"));
 }
 
 TEST(CertificateCheck, InterruptInARigidModelIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 1, 0)["interrupt"] = true;
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 1, action 0 (move, robot 0): robot 0 is interrupted, but moves are rigid"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 1, action 0 (move, robot 0): robot 0 is interrupted, but moves are rigid"));
 }
 
 TEST(CertificateCheck, ComputeWhileMovingIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   Json extra = action(doc, 0, 0);  // r0 computes in S1, where it is moving
   doc["strategy"][1]["actions"].push_back(extra);
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 1, action 1 (compute, robot 0): robot 0 computes while moving"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 1, action 1 (compute, robot 0): robot 0 computes while moving"));
 }
 
 TEST(CertificateCheck, RobotWhoseComputeIsRemovedNeverComputes) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   // Remove r1's only compute (state 2, action 1) and the state S3 it leads to.
   doc["strategy"][2]["actions"].erase(1);
   doc["strategy"].erase(3);
   doc["states"].erase(3);
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "robot 1 never computes"));
+  EXPECT_TRUE(rejected_with(check(doc), "robot 1 never computes"));
 }
 
 TEST(CertificateCheck, BrokenClosureIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 4, 0)["next"]["state"] = 7;
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 4, action 0 (move, robot 0): successor state 7 is not listed"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 4, action 0 (move, robot 0): successor state 7 is not listed"));
 }
 
 TEST(CertificateCheck, NotStronglyConnectedIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   // A copy of S0 (id 5) that nothing enters.
   Json s5 = doc["states"][0];
   s5["id"] = 5;
@@ -282,89 +206,62 @@ TEST(CertificateCheck, NotStronglyConnectedIsRejected) {
   e5["state"] = 5;
   e5["actions"][0]["outcomes"][0]["next"]["state"] = 5;
   doc["strategy"].push_back(e5);
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "not strongly connected"));
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0 does not reach state 5"));
+  EXPECT_TRUE(rejected_with(check(doc), "not strongly connected"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0 does not reach state 5"));
 }
 
 TEST(CertificateCheck, StateWithoutActionIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["strategy"][4]["actions"] = Json::array();
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 4 has no action"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 4 has no action"));
 }
 
 TEST(CertificateCheck, DuplicateStateIdAndUnknownStrategyStateAreRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["states"][4]["id"] = 3;
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state id 3 is listed twice"));
-  Json doc2 = parse(kValid);
+  EXPECT_TRUE(rejected_with(check(doc), "state id 3 is listed twice"));
+  Json doc2 = valid();
   doc2["strategy"][4]["state"] = 9;
-  EXPECT_TRUE(rejected_with(check_certificate(doc2), "strategy entry 4 refers to state 9, which is not listed"));
+  EXPECT_TRUE(rejected_with(check(doc2), "strategy entry 4 refers to state 9, which is not listed"));
 }
 
 TEST(CertificateCheck, PrefixOutcomeWithWrongProbabilityIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["prefix"][0]["outcome"]["probability"] = "1/3";
-  EXPECT_TRUE(rejected_with(check_certificate(doc),
+  EXPECT_TRUE(rejected_with(check(doc),
                             "prefix step 0 (compute, robot 1): outcome probability 1/3 differs from the algorithm's 1/2"));
 }
 
 TEST(CertificateCheck, PrefixOutcomeOfProbabilityZeroIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["prefix"][0]["outcome"]["destination"] = "2,0";  // d = 7 instead of 5
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "prefix step 0 (compute, robot 1): destination 2,0 has probability 0"));
+  EXPECT_TRUE(rejected_with(check(doc), "prefix step 0 (compute, robot 1): destination 2,0 has probability 0"));
 }
 
 TEST(CertificateCheck, IllegalPrefixMoveIsRejected) {
-  Json doc = parse(kValid);
+  Json doc = valid();
   doc["prefix"][1]["to"] = "6,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "prefix step 1 (move, robot 1): robot 1 stops at 6,0, outside"));
+  EXPECT_TRUE(rejected_with(check(doc), "prefix step 1 (move, robot 1): robot 1 stops at 6,0, outside"));
 }
 
 TEST(CertificateCheck, NoSharedLocationIsRejected) {
   // Robots at 0 and 1: r0 computes with z = -1 and walks to -1, r1 computes
   // with z = 1 and walks to 2; the maps rescale back.  Strongly connected
   // and fair, but nobody ever meets.
-  Json doc = Json::parse(R"({
-    "format": "ascat-witness/1",
-    "model": {"dimension": 1, "robots": 2, "vision": false, "multiplicity": "none",
-              "moves": "rigid", "min_move": "0"},
-    "algorithm": {"name": "table", "params": {"outcomes": "1/2:0,0;1/2:1,0"}},
-    "initial": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}],
-    "prefix": [],
-    "entry": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}},
-    "states": [
-      {"id": 0, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "1,0"}]},
-      {"id": 1, "robots": [{"l": "0,0", "d": "-1,0"}, {"l": "1,0", "d": "1,0"}]},
-      {"id": 2, "robots": [{"l": "0,0", "d": "0,0"}, {"l": "1,0", "d": "2,0"}]}
-    ],
-    "strategy": [
-      {"state": 0, "actions": [
-        {"kind": "compute", "robot": 0, "frame": {"z": "-1,0", "mirror": false}, "outcomes": [
-          {"probability": "1/2", "destination": "0,0", "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-          {"probability": "1/2", "destination": "1,0", "next": {"state": 1, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]},
-        {"kind": "compute", "robot": 1, "frame": {"z": "1,0", "mirror": false}, "outcomes": [
-          {"probability": "1/2", "destination": "0,0", "next": {"state": 0, "map": {"a": "1,0", "b": "0,0", "mirror": false}}},
-          {"probability": "1/2", "destination": "1,0", "next": {"state": 2, "map": {"a": "1,0", "b": "0,0", "mirror": false}}}]}]},
-      {"state": 1, "actions": [
-        {"kind": "move", "robot": 0, "to": "-1,0", "interrupt": false,
-         "next": {"state": 0, "map": {"a": "1/2,0", "b": "1/2,0", "mirror": false}}}]},
-      {"state": 2, "actions": [
-        {"kind": "move", "robot": 1, "to": "2,0", "interrupt": false,
-         "next": {"state": 0, "map": {"a": "1/2,0", "b": "0,0", "mirror": false}}}]}
-    ]
-  })");
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "no state with a shared location"));
+  // tests/data/table-no-shared-location.json.
+  const Json doc = test::data_json("table-no-shared-location.json");
+  EXPECT_TRUE(rejected_with(check(doc), "no state with a shared location"));
 }
 
 // -- the scale rule -----------------------------------------------------------
 
 TEST(CertificateCheck, NonReachingMoveLongEnoughInConcreteUnitsIsValid) {
   Json doc = stop_halfway();
-  EXPECT_TRUE(accepted(check_certificate(doc)));
+  EXPECT_TRUE(accepted(check(doc)));
   doc["model"]["min_move"] = "1";  // the half-way stop covers exactly 1
-  EXPECT_TRUE(accepted(check_certificate(doc)));
+  EXPECT_TRUE(accepted(check(doc)));
   doc["entry"]["map"]["a"] = "1/2,0";  // concrete coordinates twice as large: 2 >= 1
-  EXPECT_TRUE(accepted(check_certificate(doc)));
+  EXPECT_TRUE(accepted(check(doc)));
 }
 
 TEST(CertificateCheck, NonReachingMoveTooShortInConcreteUnitsIsRejected) {
@@ -373,11 +270,11 @@ TEST(CertificateCheck, NonReachingMoveTooShortInConcreteUnitsIsRejected) {
   // [0 | 0] is the image of itself under w -> 2w: concretely the half-way
   // stop then covers only 1/2 < min_move.
   doc["entry"]["map"]["a"] = "2,0";
-  EXPECT_TRUE(rejected_with(check_certificate(doc),
+  EXPECT_TRUE(rejected_with(check(doc),
                             "state 1, action 0 (move, robot 0): robot 0 moves less than min_move 1 in concrete units"));
   // With min_move 0 the same certificate is fine.
   doc["model"]["min_move"] = "0";
-  EXPECT_TRUE(accepted(check_certificate(doc)));
+  EXPECT_TRUE(accepted(check(doc)));
 }
 
 TEST(CertificateCheck, ShrinkingLoopIsValidOnlyWithoutMinMove) {
@@ -385,75 +282,41 @@ TEST(CertificateCheck, ShrinkingLoopIsValidOnlyWithoutMinMove) {
   // [2 | 2] is sent onto [0 | 0] by w -> 3w - 6 as well: the loop then
   // shrinks the concrete configuration by 3 at every turn.
   action(doc, 4, 0)["next"]["map"] = Json{{"a", "3,0"}, {"b", "-6,0"}, {"mirror", false}};
-  const CheckResult r = check_certificate(doc);
+  const CheckResult r = check(doc);
   EXPECT_TRUE(accepted(r));
   ASSERT_TRUE(r.loop_scale2.has_value());
   EXPECT_EQ(*r.loop_scale2, 9);
   doc["model"]["min_move"] = "1/100";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "loop scale factor ≠ 1 with min_move > 0"));
+  EXPECT_TRUE(rejected_with(check(doc), "loop scale factor ≠ 1 with min_move > 0"));
 }
 
 TEST(CertificateCheck, GrowingLoopIsReportedAndRejectedWithMinMove) {
   Json doc = stop_halfway();
   action(doc, 4, 0)["next"]["map"] = Json{{"a", "1/2,0"}, {"b", "-1,0"}, {"mirror", false}};
-  const CheckResult r = check_certificate(doc);
+  const CheckResult r = check(doc);
   EXPECT_TRUE(accepted(r));
   ASSERT_TRUE(r.loop_scale2.has_value());
   EXPECT_EQ(*r.loop_scale2, Rational(1, 4));
   doc["model"]["min_move"] = "1";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "loop scale factor ≠ 1 with min_move > 0"));
+  EXPECT_TRUE(rejected_with(check(doc), "loop scale factor ≠ 1 with min_move > 0"));
 }
 
-// -- malformed documents --------------------------------------------------------
+// -- malformed documents (the reader's are in certificate_test.cpp) ------------
 
-TEST(CertificateCheck, MalformedRationalThrowsInputErrorNamingTheField) {
-  Json doc = parse(kValid);
-  action(doc, 0, 0)["outcomes"][1]["probability"] = "1/0";
-  EXPECT_NE(input_error(doc).find("strategy[0].actions[0].outcomes[1].probability"), std::string::npos)
-      << input_error(doc);
-  Json doc2 = parse(kValid);
-  doc2["states"][2]["robots"][1]["l"] = "0;0";
-  EXPECT_NE(input_error(doc2).find("states[2].robots[1].l"), std::string::npos) << input_error(doc2);
-}
-
-TEST(CertificateCheck, StructuralErrorsThrowInputError) {
-  Json doc = parse(kValid);
-  doc["format"] = "ascat-witness/2";
-  EXPECT_NE(input_error(doc).find("format"), std::string::npos);
-
-  doc = parse(kValid);
-  doc.erase("entry");
-  EXPECT_NE(input_error(doc).find("missing field 'entry'"), std::string::npos);
-
-  doc = parse(kValid);
+TEST(CertificateCheck, UnknownAlgorithmOrParameterIsMalformed) {
+  Json doc = valid();
   doc["algorithm"]["name"] = "nosuch";
-  EXPECT_NE(input_error(doc).find("unknown algorithm 'nosuch'"), std::string::npos);
+  EXPECT_NE(input_error(doc).find("unknown algorithm 'nosuch'"), std::string::npos) << input_error(doc);
 
-  doc = parse(kValid);
+  doc = valid();
   doc["algorithm"]["params"]["speed"] = "3";
-  EXPECT_NE(input_error(doc).find("speed"), std::string::npos);
-
-  doc = parse(kValid);
-  doc["model"]["robots"] = 3;
-  EXPECT_NE(input_error(doc).find("initial: 2 robots, but model.robots is 3"), std::string::npos) << input_error(doc);
-
-  doc = parse(kValid);
-  action(doc, 1, 0)["kind"] = "jump";
-  EXPECT_NE(input_error(doc).find("strategy[1].actions[0].kind"), std::string::npos);
-
-  doc = parse(kValid);
-  action(doc, 1, 0).erase("interrupt");
-  EXPECT_NE(input_error(doc).find("strategy[1].actions[0]: missing field 'interrupt'"), std::string::npos);
-
-  doc = parse(kValid);
-  doc["states"][0]["id"] = "zero";
-  EXPECT_NE(input_error(doc).find("states[0].id"), std::string::npos);
+  EXPECT_NE(input_error(doc).find("speed"), std::string::npos) << input_error(doc);
 }
 
 TEST(CertificateCheck, AlgorithmOutsideItsModelIsInvalid) {
-  Json doc = parse(kAlg1);
+  Json doc = alg1();
   doc["model"]["multiplicity"] = "none";  // alg1 needs the weak local bit
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "algorithm: "));
+  EXPECT_TRUE(rejected_with(check(doc), "algorithm: "));
 }
 
 // -- alg1 (b) ------------------------------------------------------------------
@@ -461,40 +324,40 @@ TEST(CertificateCheck, AlgorithmOutsideItsModelIsInvalid) {
 TEST(CertificateCheck, Alg1AlternatingWholeDistributionPassesPointOne) {
   // The distribution is right everywhere; the certificate fails later, at
   // strong connectivity (state 1 never returns to the shared location).
-  EXPECT_TRUE(rejected_with(check_certificate(parse(kAlg1)), "not strongly connected"));
+  EXPECT_TRUE(rejected_with(check(alg1()), "not strongly connected"));
 }
 
 TEST(CertificateCheck, Alg1AlternatingListingOnlyOneOutcomeIsRejected) {
-  Json doc = parse(kAlg1);
+  Json doc = alg1();
   action(doc, 0, 0)["outcomes"].erase(1);
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcome probabilities sum to 2/3"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0, action 0 (compute, robot 0): outcome probabilities sum to 2/3"));
   action(doc, 0, 0)["outcomes"][0]["probability"] = "1";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
 }
 
 TEST(CertificateCheck, Alg1AlternatingSwappedProbabilitiesAreRejected) {
-  Json doc = parse(kAlg1);
+  Json doc = alg1();
   action(doc, 0, 0)["outcomes"][0]["probability"] = "1/3";
   action(doc, 0, 0)["outcomes"][1]["probability"] = "2/3";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0, action 0 (compute, robot 0): outcomes differ"));
 }
 
 TEST(CertificateCheck, Alg1RobotAloneMustStay) {
-  Json doc = parse(kAlg1);
+  Json doc = alg1();
   // r0 alone at 1 in state 2: the algorithm stays; listing a move is wrong.
   action(doc, 2, 0)["outcomes"] = action(doc, 0, 0)["outcomes"];
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 2, action 0 (compute, robot 0): outcomes differ"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 2, action 0 (compute, robot 0): outcomes differ"));
 }
 
 TEST(CertificateCheck, InfiniteDistributionCanNeverBeListedWhole) {
-  Json doc = parse(kAlg1);
+  Json doc = alg1();
   doc["algorithm"]["params"]["u"] = "circle";
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): the algorithm's distribution for this view is infinite"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0, action 0 (compute, robot 0): the algorithm's distribution for this view is infinite"));
 }
 
 TEST(CertificateCheck, PrefixStepOfAnInfiniteDistributionIsFoundFarOut) {
   // alg1 circle: u(100) = (5100/5101, 101/5101) with probability 2^-101.
-  Json doc = parse(kAlg1);
+  Json doc = alg1();
   doc["algorithm"]["params"]["u"] = "circle";
   const Point u100{Rational(5100, 5101), Rational(101, 5101)};
   const Rational p = power_of_two(-101);
@@ -506,62 +369,32 @@ TEST(CertificateCheck, PrefixStepOfAnInfiniteDistributionIsFoundFarOut) {
   // [0 -> u100 | 0] onto state 1 = [0 -> 1 | 0]: w -> w / u100 = conj(u100) w.
   doc["entry"] = Json{{"state", 1}, {"map", Json{{"a", format_point(conj(u100))}, {"b", "0,0"}, {"mirror", false}}}};
   // The prefix passes; the first failure is the infinite distribution of state 0.
-  EXPECT_TRUE(rejected_with(check_certificate(doc), "state 0, action 0 (compute, robot 0): the algorithm's distribution for this view is infinite"));
+  EXPECT_TRUE(rejected_with(check(doc), "state 0, action 0 (compute, robot 0): the algorithm's distribution for this view is infinite"));
 
   Json wrong = doc;
   wrong["prefix"][0]["outcome"]["probability"] = format_rational(p * 2);
-  EXPECT_TRUE(rejected_with(check_certificate(wrong), "prefix step 0 (compute, robot 0): outcome probability"));
+  EXPECT_TRUE(rejected_with(check(wrong), "prefix step 0 (compute, robot 0): outcome probability"));
 
   Json absent = doc;
   absent["prefix"][0]["outcome"]["destination"] = "3/5,4/5";  // on the circle, t = 1/2 is u(1)...
   absent["prefix"][0]["outcome"]["probability"] = "1/4";
   absent["entry"]["map"]["a"] = "3/5,-4/5";
-  EXPECT_TRUE(rejected_with(check_certificate(absent), "state 0, action 0"));  // ... so it is found
+  EXPECT_TRUE(rejected_with(check(absent), "state 0, action 0"));  // ... so it is found
   absent["prefix"][0]["outcome"]["destination"] = "4/5,3/5";  // t = 1/3 is u(2), probability 1/8
   absent["entry"]["map"]["a"] = "4/5,-3/5";
-  EXPECT_TRUE(rejected_with(check_certificate(absent), "differs from the algorithm's 1/8"));
+  EXPECT_TRUE(rejected_with(check(absent), "differs from the algorithm's 1/8"));
   absent["prefix"][0]["outcome"]["destination"] = "-1,0";  // not on the sequence at all
   absent["entry"]["map"]["a"] = "-1,0";
-  EXPECT_TRUE(rejected_with(check_certificate(absent), "is not among the first 4096 outcomes"));
+  EXPECT_TRUE(rejected_with(check(absent), "is not among the first 4096 outcomes"));
 }
 
 
-// -- integer fields: ranges, never truncated -------------------------------------
+// -- integer fields ----------------------------------------------------------------
 
-TEST(CertificateCheck, IntegerFieldsAreRangeChecked) {
-  const struct {
-    const char* pointer;
-    Json value;
-    const char* message;
-  } cases[] = {
-      {"/model/robots", Json(std::uint64_t{4294967298}), "model.robots: 4294967298 is out of range (expected an integer from 1 to 1000)"},
-      {"/model/robots", Json(2.0), "model.robots: expected an integer from 1 to 1000, got 2.0"},
-      {"/model/robots", Json("2"), "model.robots: expected an integer from 1 to 1000, got \"2\""},
-      {"/model/robots", Json(-2), "model.robots: -2 is out of range"},
-      {"/model/robots", Json(1001), "model.robots: 1001 is out of range"},
-      {"/model/dimension", Json(std::uint64_t{4294967297}), "model.dimension: 4294967297 is out of range (expected an integer from 1 to 2)"},
-      {"/model/dimension", Json(1.0), "model.dimension: expected an integer from 1 to 2, got 1.0"},
-      {"/states/0/id", Json(-1), "states[0].id: -1 is out of range (expected an integer from 0 to 9007199254740991)"},
-      {"/states/0/id", Json(std::uint64_t{1} << 53), "states[0].id: 9007199254740992 is out of range"},
-      {"/states/0/id", Json(0.0), "states[0].id: expected an integer from 0 to 9007199254740991, got 0.0"},
-      {"/entry/state", Json(-1), "entry.state: -1 is out of range"},
-      {"/strategy/1/state", Json(true), "strategy[1].state: expected an integer from 0 to 9007199254740991, got true"},
-      {"/strategy/1/actions/0/next/state", Json(UINT64_MAX), "strategy[1].actions[0].next.state: 18446744073709551615 is out of range"},
-      {"/strategy/0/actions/0/outcomes/1/next/state", Json(nullptr), "strategy[0].actions[0].outcomes[1].next.state: expected an integer from 0 to 9007199254740991, got null"},
-      {"/strategy/0/actions/0/robot", Json(2), "strategy[0].actions[0].robot: 2 is out of range (expected an integer from 0 to 1)"},
-      {"/strategy/0/actions/0/robot", Json(-1), "strategy[0].actions[0].robot: -1 is out of range"},
-      {"/strategy/0/actions/0/robot", Json(std::uint64_t{4294967296}), "strategy[0].actions[0].robot: 4294967296 is out of range"},
-      {"/strategy/0/actions/0/robot", Json(0.5), "strategy[0].actions[0].robot: expected an integer from 0 to 1, got 0.5"},
-      {"/prefix/1/robot", Json(2), "prefix[1].robot: 2 is out of range (expected an integer from 0 to 1)"},
-  };
-  for (const auto& c : cases) {
-    Json doc = parse(kValid);
-    doc[Json::json_pointer(c.pointer)] = c.value;
-    const std::string m = input_error(doc);
-    EXPECT_NE(m.find(c.message), std::string::npos) << c.pointer << " = " << c.value.dump() << ": " << m;
-  }
-  // The largest values in range are read as they are.
-  Json doc = parse(kValid);
+TEST(CertificateCheck, LargestStateIdsAreAccepted) {
+  // The largest values in range are read as they are (the ranges of every
+  // integer field: certificate_test.cpp).
+  Json doc = valid();
   for (Json& s : doc["states"]) s["id"] = s["id"].get<std::int64_t>() + ((std::int64_t{1} << 53) - 5);
   for (Json& e : doc["strategy"]) {
     e["state"] = e["state"].get<std::int64_t>() + ((std::int64_t{1} << 53) - 5);
@@ -573,26 +406,20 @@ TEST(CertificateCheck, IntegerFieldsAreRangeChecked) {
     }
   }
   doc["entry"]["state"] = (std::int64_t{1} << 53) - 5;
-  EXPECT_TRUE(accepted(check_certificate(doc)));
+  EXPECT_TRUE(accepted(check(doc)));
 }
 
-TEST(CertificateCheck, LongValuesAreCutInReasonsAndMessages) {
+TEST(CertificateCheck, LongValuesAreCutInReasons) {
   const std::string digits(100000, '3');
-  Json doc = parse(kValid);
+  Json doc = valid();
   action(doc, 1, 0)["to"] = digits + ",0";  // outside the segment
-  const CheckResult r = check_certificate(doc);
+  const CheckResult r = check(doc);
   EXPECT_TRUE(rejected_with(r, "state 1, action 0 (move, robot 0): robot 0 stops at 3333"));
   EXPECT_LT(r.reason.size(), 300u) << r.reason;
   EXPECT_NE(r.reason.find("(100002 chars)"), std::string::npos) << r.reason;
 
-  Json bad = parse(kValid);
-  action(bad, 1, 0)["to"] = digits + ";0";
-  const std::string m = input_error(bad);
-  EXPECT_NE(m.find("strategy[1].actions[0].to: malformed point '3333"), std::string::npos) << m.substr(0, 200);
-  EXPECT_LT(m.size(), 200u) << m.substr(0, 300);
-
   // A long listing is spelled by its first outcomes only.
-  Json many = parse(kValid);
+  Json many = valid();
   Json outs = Json::array();
   for (int i = 0; i < 1000; ++i) {
     outs.push_back(Json{{"probability", "1/1000"},
@@ -600,7 +427,7 @@ TEST(CertificateCheck, LongValuesAreCutInReasonsAndMessages) {
                         {"next", action(many, 0, 0)["outcomes"][0]["next"]}});
   }
   action(many, 0, 0)["outcomes"] = outs;
-  const CheckResult rm = check_certificate(many);
+  const CheckResult rm = check(many);
   EXPECT_TRUE(rejected_with(rm, "outcomes differ from the algorithm's distribution"));
   EXPECT_TRUE(rejected_with(rm, "(1000 outcomes)"));
   EXPECT_LT(rm.reason.size(), 500u) << rm.reason;
@@ -610,9 +437,9 @@ TEST(CertificateCheck, InterruptFlagStopsTheCheck) {
   std::atomic<bool> flag{true};
   CheckOptions o;
   o.interrupt = &flag;
-  EXPECT_THROW(check_certificate(parse(kValid), o), Interrupted);
+  EXPECT_THROW(check(valid(), o), Interrupted);
   flag = false;
-  EXPECT_TRUE(accepted(check_certificate(parse(kValid), o)));
+  EXPECT_TRUE(accepted(check(valid(), o)));
 }
 
 // -- systematic mutants -----------------------------------------------------------
@@ -626,8 +453,7 @@ struct Judged {
 
 Judged judge(const std::string& text) {
   try {
-    const Json doc = parse_json(text, "certificate 'mutant.json'");
-    const CheckResult r = check_certificate(doc);
+    const CheckResult r = check(parse_json(text, "certificate 'mutant.json'"));
     return {r.valid ? Verdict::valid : Verdict::invalid, r.reason};
   } catch (const InputError& e) {
     return {Verdict::bad_input, e.what()};

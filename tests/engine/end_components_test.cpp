@@ -1,14 +1,13 @@
-// Maximal end components on hand-built game graphs.
+// Maximal end components on hand-built game graphs, and on random ones
+// against the definition.  (The SCC search itself: strong_components_test.cpp.)
 #include "engine/end_components.hpp"
 
-#include "engine/monitor.hpp"
+#include "tests/support/stop_limits.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/strong_components.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
-#include <thread>
 
 namespace ascat {
 namespace {
@@ -131,74 +130,79 @@ TEST(EndComponents, ComponentsOrderedBySmallestState) {
   EXPECT_EQ(ec.components, (Components{{0, 2}, {1}}));
 }
 
-/// The fixpoint with Boost.Graph's strong_components, as the analysis was
-/// first written: the reference the Tarjan search is compared with.
-EndComponents reference(const GameGraph& g) {
+/// Whether `from` reaches every state of `inside` over `edges` (pairs), and
+/// is reached from each of them.
+bool strongly_connected(const std::vector<std::pair<StateId, StateId>>& edges, const std::vector<bool>& inside,
+                        StateId from) {
+  for (bool forward : {true, false}) {
+    std::vector<bool> seen(inside.size(), false);
+    seen[from] = true;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const auto& [s, t] : edges) {
+        const StateId a = forward ? s : t, b = forward ? t : s;
+        if (seen[a] && !seen[b]) grew = seen[b] = true;
+      }
+    }
+    for (StateId s = 0; s < inside.size(); ++s) {
+      if (inside[s] && !seen[s]) return false;
+    }
+  }
+  return true;
+}
+
+/// Maximal end components by their definition, over every set S of explored
+/// states: with A the actions of S that do not escape and whose targets all
+/// lie in S, (S, A) is an end component when every state of S has an action
+/// in A and A connects S strongly; the maximal ones are those in no larger
+/// one.  Exponential: for small graphs only.
+EndComponents by_definition(const GameGraph& g) {
   const std::size_t n = g.states();
+  std::vector<std::uint32_t> ecs;  // state sets, as bit masks
+  for (std::uint32_t set = 1; set < (1u << n); ++set) {
+    std::vector<bool> inside(n);
+    std::vector<std::pair<StateId, StateId>> edges;
+    bool every_state_acts = true;
+    for (StateId s = 0; s < n; ++s) inside[s] = ((set >> s) & 1u) != 0;
+    for (StateId s = 0; s < n && every_state_acts; ++s) {
+      if (!inside[s]) continue;
+      bool acts = false;
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        bool stays = g.explored[s] && !g.actions[a].escape;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) stays = stays && inside[g.targets[t]];
+        if (!stays) continue;
+        acts = true;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) edges.emplace_back(s, g.targets[t]);
+      }
+      every_state_acts = acts;
+    }
+    if (every_state_acts && strongly_connected(edges, inside, static_cast<StateId>(__builtin_ctz(set)))) ecs.push_back(set);
+  }
   EndComponents ec;
   ec.action_kept.assign(g.actions.size(), false);
-  for (std::size_t a = 0; a < g.actions.size(); ++a) ec.action_kept[a] = !g.actions[a].escape;
-  std::vector<bool> alive(n, false);
-  for (StateId s = 0; s < n; ++s) alive[s] = g.explored[s];
-  std::vector<int> comp(n, -1);
-  for (bool changed = true; changed;) {
-    changed = false;
+  for (std::uint32_t set : ecs) {
+    const bool maximal = std::none_of(ecs.begin(), ecs.end(), [&](std::uint32_t o) { return o != set && (o & set) == set; });
+    if (!maximal) continue;
+    ec.components.emplace_back();
     for (StateId s = 0; s < n; ++s) {
-      if (!alive[s]) continue;
-      bool any = false;
-      for (auto a = g.first_action(s); a < g.end_action(s); ++a) any = any || ec.action_kept[a];
-      if (!any) alive[s] = false;
-    }
-    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-    Graph bg(n);
-    for (StateId s = 0; s < n; ++s) {
-      if (!alive[s]) continue;
+      if (!((set >> s) & 1u)) continue;
+      ec.components.back().push_back(s);
       for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
-        if (!ec.action_kept[a]) continue;
-        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
-          if (alive[g.targets[t]]) boost::add_edge(s, g.targets[t], bg);
-        }
-      }
-    }
-    boost::strong_components(bg, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, bg)));
-    for (StateId s = 0; s < n; ++s) {
-      if (!alive[s]) continue;
-      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
-        if (!ec.action_kept[a]) continue;
-        bool inside = true;
-        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1] && inside; ++t) {
-          inside = alive[g.targets[t]] && comp[g.targets[t]] == comp[s];
-        }
-        if (!inside) {
-          ec.action_kept[a] = false;
-          changed = true;
-        }
-      }
-    }
-    for (StateId s = 0; s < n; ++s) {
-      if (alive[s]) continue;
-      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
-        if (ec.action_kept[a]) { ec.action_kept[a] = false; changed = true; }
+        bool stays = !g.actions[a].escape;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) stays = stays && ((set >> g.targets[t]) & 1u);
+        ec.action_kept[a] = stays;
       }
     }
   }
-  std::vector<int> index(n, -1);
-  for (StateId s = 0; s < n; ++s) {
-    if (!alive[s]) continue;
-    int& i = index[static_cast<std::size_t>(comp[s])];
-    if (i < 0) {
-      i = static_cast<int>(ec.components.size());
-      ec.components.emplace_back();
-    }
-    ec.components[static_cast<std::size_t>(i)].push_back(s);
-  }
+  // Ordered by their smallest state, as end_components() orders them.
+  std::sort(ec.components.begin(), ec.components.end());
   return ec;
 }
 
-TEST(EndComponents, SameAsBoostOnRandomGraphs) {
+TEST(EndComponents, AsDefinedOnRandomGraphs) {
   std::mt19937_64 rng(7);
   for (int round = 0; round < 300; ++round) {
-    const std::size_t n = 1 + rng() % 60;
+    const std::size_t n = 1 + rng() % 9;
     Builder b;
     for (std::size_t s = 0; s < n; ++s) {
       if (rng() % 10 == 0) {
@@ -208,14 +212,12 @@ TEST(EndComponents, SameAsBoostOnRandomGraphs) {
       std::vector<std::vector<StateId>> actions(rng() % 4);
       std::vector<bool> escapes;
       for (auto& targets : actions) {
-        const std::size_t k = 1 + rng() % 3;
-        // Mostly nearby states, so that there are cycles to find.
-        for (std::size_t i = 0; i < k; ++i) targets.push_back(static_cast<StateId>((s + n + rng() % 7 - 3) % n));
+        for (std::size_t k = 1 + rng() % 3; k > 0; --k) targets.push_back(static_cast<StateId>(rng() % n));
         escapes.push_back(rng() % 12 == 0);
       }
       b.state(actions, true, escapes);
     }
-    const EndComponents ours = end_components(b.g), theirs = reference(b.g);
+    const EndComponents ours = end_components(b.g), theirs = by_definition(b.g);
     ASSERT_EQ(ours.components, theirs.components) << "round " << round;
     ASSERT_EQ(ours.action_kept, theirs.action_kept) << "round " << round;
   }
@@ -234,33 +236,9 @@ TEST(EndComponents, ALongPathNeedsNoRecursion) {
 TEST(EndComponents, ALimitStopsTheAnalysis) {
   Builder b;
   for (StateId s = 0; s < 1000; ++s) b.state({{(s + 1) % 1000}});
-  {
-    // A deadline already passed: the first poll throws.
-    MonitorOptions mo;
-    mo.time_limit = 1e-9;
-    Monitor m(mo);
-    while (!m.raised.load()) std::this_thread::yield();  // the watchdog's first look
-    const StopScope scope(&m);
-    try {
-      end_components(b.g);
-      ADD_FAILURE() << "not stopped";
-    } catch (const LimitReached& e) {
-      EXPECT_EQ(e.reason(), StopReason::time_limit);
-    }
-  }
-  {
-    // Less memory than the process already holds: the first admission throws.
-    MonitorOptions mo;
-    mo.memory_limit_bytes = 1;
-    Monitor m(mo);
-    const StopScope scope(&m);
-    try {
-      end_components(b.g);
-      ADD_FAILURE() << "not stopped";
-    } catch (const LimitReached& e) {
-      EXPECT_EQ(e.reason(), StopReason::memory_limit);
-    }
-  }
+  const auto analyse = [&] { end_components(b.g); };
+  EXPECT_EQ(test::stopped_by(test::deadline_passed(), analyse), StopReason::time_limit);
+  EXPECT_EQ(test::stopped_by(test::no_memory(), analyse), StopReason::memory_limit);
   // Without a monitor nothing stops it.
   EXPECT_EQ(end_components(b.g).components.size(), 1u);
 }

@@ -108,6 +108,16 @@ TEST(JsonIo, MalformedValuesNameTheField) {
   expect_input_error([] { frame_from_json(Json::parse(R"({"mirror":false})"), "frame"); }, "missing field 'z'");
 }
 
+TEST(JsonIo, FieldsOfObjects) {
+  const Json j = Json::parse(R"({"a":1})");
+  EXPECT_EQ(field(j, "a", "x"), Json(1));
+  EXPECT_EQ(&object_from_json(j, "x"), &j);
+  expect_input_error([&] { field(j, "b", "x"); }, "x: missing field 'b'");
+  expect_input_error([] { field(Json(3), "b", "x"); }, "x: missing field 'b'");
+  expect_input_error([] { object_from_json(Json(3), "entry"); }, "entry: expected an object, got 3");
+  expect_input_error([] { object_from_json(Json(std::string(100, 'q')), "entry"); }, "(100 chars)");
+}
+
 TEST(JsonIo, MalformedModel) {
   const Json good = model_to_json(Model{}, 3);
   auto with = [&](const char* key, Json value) {

@@ -46,23 +46,19 @@ namespace mutants_detail {
 
 using Pointer = nlohmann::json_pointer<std::string>;
 
-inline bool is_rational_text(const std::string& s) {
+/// Whether `parse` accepts `s` (rather than throwing InputError).
+template <class Parse>
+bool parses(Parse parse, const std::string& s) {
   try {
-    parse_rational(s);
+    parse(s);
     return true;
   } catch (const InputError&) {
     return false;
   }
 }
 
-inline bool is_point_text(const std::string& s) {
-  try {
-    parse_point(s);
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
+inline bool is_rational_text(const std::string& s) { return parses([](const std::string& t) { return parse_rational(t); }, s); }
+inline bool is_point_text(const std::string& s) { return parses([](const std::string& t) { return parse_point(t); }, s); }
 
 using Edits = std::vector<std::pair<std::string, std::string>>;
 

@@ -1,0 +1,99 @@
+#pragma once
+/// \file id_table.hpp
+/// One open-addressing hash table of 32-bit ids for every lookup of the
+/// explorer: the state store, and the per-state memos of the successor
+/// generator (equal patches, equal actions).  The table holds ids only; the
+/// keys live in the caller's arena or pool, and the caller's hash and
+/// equality say what an id stands for.  Linear probing over a power-of-two
+/// number of slots; the caller keeps the load at most 1/2 (grow()).
+
+#include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ascat {
+
+class IdTable {
+public:
+  static constexpr std::uint32_t kEmpty = ~0u;
+
+  /// `slots` must be a power of two.
+  explicit IdTable(std::size_t slots = 64) : slots_(slots, kEmpty) { assert((slots & (slots - 1)) == 0); }
+
+  /// Empties the table, with room for `ids` ids at load 1/2 and at least
+  /// `min_slots` slots.  Keeps the memory it has when that suffices.
+  void reset(std::size_t ids, std::size_t min_slots = 64) {
+    std::size_t n = min_slots;
+    while (n < 2 * ids) n *= 2;
+    slots_.assign(n, kEmpty);
+  }
+
+  /// The slot at which the probe for `hash` ends: the slot of the first id
+  /// for which `eq(id)` holds, or the empty slot that shows there is none.
+  /// `Eq`: bool(std::uint32_t id).  Cost: O(probe length) calls of `eq`.
+  template <class Eq>
+  std::size_t probe(std::uint64_t hash, Eq eq) const {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+      const std::uint32_t id = slots_[i];
+      if (id == kEmpty || eq(id)) return i;
+    }
+  }
+
+  /// The id at `slot` (kEmpty when empty).
+  std::uint32_t at(std::size_t slot) const { return slots_[slot]; }
+  /// Puts `id` into the empty slot that probe() returned.
+  void set(std::size_t slot, std::uint32_t id) {
+    assert(slots_[slot] == kEmpty);
+    slots_[slot] = id;
+  }
+
+  /// Doubles the table and re-inserts the ids 0 .. count-1; `hash_of(id)`
+  /// gives an id's hash.  Cost: O(count).
+  template <class HashOf>
+  void grow(std::uint32_t count, HashOf hash_of) {
+    slots_.assign(2 * slots_.size(), kEmpty);
+    const std::size_t mask = slots_.size() - 1;
+    for (std::uint32_t id = 0; id < count; ++id) {
+      std::size_t i = hash_of(id) & mask;
+      while (slots_[i] != kEmpty) i = (i + 1) & mask;
+      slots_[i] = id;
+    }
+  }
+
+  /// Removes `id` by backward-shift deletion: the table is then exactly
+  /// what it would be had `id` never been inserted (with the same later
+  /// insertions undone first).  Precondition: `id` is in the table.
+  /// Cost: O(cluster length) calls of `hash_of`.
+  template <class HashOf>
+  void erase(std::uint32_t id, HashOf hash_of) {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = hash_of(id) & mask;
+    while (slots_[i] != id) i = (i + 1) & mask;
+    for (std::size_t j = i;;) {
+      slots_[i] = kEmpty;
+      std::size_t k;
+      do {
+        j = (j + 1) & mask;
+        if (slots_[j] == kEmpty) return;
+        k = hash_of(slots_[j]) & mask;
+        // The entry at j may fill the hole at i unless its home k lies
+        // cyclically in ]i, j].
+      } while (i <= j ? (i < k && k <= j) : (i < k || k <= j));
+      slots_[i] = slots_[j];
+      i = j;
+    }
+  }
+
+  std::size_t slots() const { return slots_.size(); }
+  /// Bytes held, for reports and memory predictions.
+  std::size_t bytes() const { return slots_.capacity() * sizeof(std::uint32_t); }
+  /// Frees the memory (a state that a limit stopped may have grown it).
+  void release() { std::vector<std::uint32_t>{kEmpty}.swap(slots_); }
+
+private:
+  std::vector<std::uint32_t> slots_;
+};
+
+}  // namespace ascat
