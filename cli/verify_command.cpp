@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -102,11 +103,11 @@ int run_verify(const std::vector<std::string>& args) {
       throw InputError(path + ": " + e.what());
     }
   } catch (const Interrupted&) {
-    // Deliberately not freed: the process ends now.
-    (void)doc.release();
-    (void)certificate.release();
+    // The process ends now, without freeing the document and the
+    // certificate: releasing millions of values could take longer than the
+    // check took to stop.  (The library freed its own partial work.)
     if (!g_verify_reported.exchange(true)) std::cerr << kInterrupted << std::flush;
-    return 130;
+    std::_Exit(130);
   }
   if (!r.valid) {
     std::cout << "INVALID: " << r.reason << "\n";

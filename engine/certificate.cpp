@@ -245,17 +245,10 @@ PrefixStep prefix_step_from_json(const Json& step, int robots, const std::string
 }
 
 Certificate certificate_from_json(const Json& doc, const std::atomic<bool>* interrupt) {
-  auto c = std::make_unique<Certificate>();
-  try {
-    read_certificate(doc, *c, interrupt);
-  } catch (const Interrupted&) {
-    // Ctrl-C: the caller is about to exit.  Freeing the values of a
-    // certificate with millions of them takes seconds, longer than the read
-    // took to stop, so they are deliberately left to the exit.
-    (void)c.release();
-    throw;
-  }
-  return std::move(*c);
+  // An interrupted read frees what it built as the exception passes.
+  Certificate c;
+  read_certificate(doc, c, interrupt);
+  return c;
 }
 
 Json certificate_to_json(const Certificate& c) {

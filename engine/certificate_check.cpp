@@ -699,16 +699,11 @@ private:
 }  // namespace
 
 CheckResult check_certificate(const Certificate& certificate, const CheckOptions& options) {
-  auto checker = std::make_unique<Checker>(certificate, options);
-  try {
-    return checker->run();
-  } catch (const Interrupted&) {
-    // Ctrl-C: the caller is about to exit.  Freeing the structures of a
-    // certificate with millions of values takes seconds, longer than the
-    // check took to stop, so they are deliberately left to the exit.
-    (void)checker.release();
-    throw;
-  }
+  // An interrupted check frees what it built while the exception passes;
+  // a command that must exit at once does so itself (ascat verify ends the
+  // process from its Ctrl-C path, and after a second from its alarm).
+  Checker checker(certificate, options);
+  return checker.run();
 }
 
 }  // namespace ascat

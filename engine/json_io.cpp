@@ -352,13 +352,9 @@ private:
 Json parse_json(const std::string& text, const std::string& name, const std::atomic<bool>* interrupt) {
   auto r = std::make_unique<Reader>(interrupt);
   if (!Json::sax_parse(text, r.get(), Json::input_format_t::json, /*strict=*/true)) {
-    if (r->interrupted()) {
-      // Ctrl-C: the caller is about to exit.  Freeing millions of values
-      // read so far takes seconds, longer than the parse took to stop, so
-      // they are deliberately left to the exit.
-      (void)r.release();
-      throw Interrupted();
-    }
+    // What was read so far is freed as the exception passes (a command
+    // that must exit at once does so itself).
+    if (r->interrupted()) throw Interrupted();
     throw InputError(name + (r->error().rfind("is not", 0) == 0 ? " " : ": ") +
                      (r->error().empty() ? "is not valid JSON" : r->error()));
   }
