@@ -47,7 +47,11 @@ if(ASCAT_SANITIZE OR ASCAT_FUZZ)
   endif()
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+# The layers, each depending on those above it (docs/architecture.md).
 add_subdirectory(geometry)
+add_subdirectory(model)
 add_subdirectory(algorithms)
 add_subdirectory(schedulers)
 add_subdirectory(engine)

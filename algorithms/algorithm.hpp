@@ -4,8 +4,8 @@
 /// (docs/model.md).  Algorithms are oblivious: nothing but the view is input.
 
 #include "algorithms/distribution.hpp"
-#include "algorithms/model.hpp"
-#include "algorithms/view.hpp"
+#include "model/model.hpp"
+#include "model/view.hpp"
 
 #include <functional>
 #include <map>

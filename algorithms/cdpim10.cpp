@@ -1,7 +1,7 @@
 #include "algorithms/cdpim10.hpp"
 
-#include "geometry/errors.hpp"
 #include "algorithms/voronoi_choices.hpp"
+#include "geometry/errors.hpp"
 
 #include <algorithm>
 #include <string>

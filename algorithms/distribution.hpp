@@ -20,7 +20,7 @@ namespace ascat {
 /// whoever installed the signal.  Before a large allocation they call
 /// admit_allocation(), which lets the signal refuse it (by throwing) when it
 /// would pass a memory limit.  Without a signal both do nothing.
-/// (engine/monitor.hpp has the signal that searches use.)
+/// (engine/io/monitor.hpp has the signal that searches use.)
 class StopSignal {
 public:
   virtual ~StopSignal() = default;

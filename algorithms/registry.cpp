@@ -1,15 +1,7 @@
-// The catalogue of algorithms: the built-in ones, one line each, then those
-// registered at run time.  `ascat algorithms` prints it; the command line
+// The catalogue of algorithms: the built-in ones of algorithms.def, then
+// those registered at run time.  `ascat algorithms` prints it; the command line
 // offers the union of its parameters.
 #include "algorithms/algorithm.hpp"
-
-#include "algorithms/alg1.hpp"
-#include "algorithms/alg2.hpp"
-#include "algorithms/alg3.hpp"
-#include "algorithms/bt17.hpp"
-#include "algorithms/cdpim10.hpp"
-#include "algorithms/dp09.hpp"
-#include "algorithms/table.hpp"
 
 #include "geometry/errors.hpp"
 
@@ -20,18 +12,19 @@
 
 namespace ascat {
 
+// Each built-in algorithm's file defines its entry; the list names it once.
+#define ASCAT_ALGORITHM(name) AlgorithmEntry name##_entry();
+#include "algorithms/algorithms.def"
+#undef ASCAT_ALGORITHM
+
 namespace {
 
 /// The built-in algorithms, in the order `ascat algorithms` lists them.
 std::vector<AlgorithmEntry> built_in() {
   return {
-      alg1_entry(),
-      alg2_entry(),
-      alg3_entry(),
-      dp09_entry(),
-      cdpim10_entry(),
-      bt17_entry(),
-      table_entry(),
+#define ASCAT_ALGORITHM(name) name##_entry(),
+#include "algorithms/algorithms.def"
+#undef ASCAT_ALGORITHM
   };
 }
 

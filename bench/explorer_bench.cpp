@@ -6,8 +6,8 @@
 // variants show the default extended proposals and the exact GMP path, the
 // reference the integer path is tested against.
 #include "algorithms/algorithm.hpp"
-#include "engine/explorer.hpp"
-#include "engine/start.hpp"
+#include "engine/explore/explorer.hpp"
+#include "engine/io/start.hpp"
 
 #include <benchmark/benchmark.h>
 

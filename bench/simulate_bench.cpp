@@ -2,8 +2,8 @@
 // the async-random scheduler.  The run starts with all robots together and
 // stops at APART; every step is checked against the model rules.
 #include "algorithms/algorithm.hpp"
-#include "engine/simulator.hpp"
-#include "engine/start.hpp"
+#include "engine/io/start.hpp"
+#include "engine/simulate/simulator.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,7 +1,7 @@
 #include "cli/common_options.hpp"
 
-#include "engine/file_io.hpp"
-#include "engine/start.hpp"
+#include "engine/io/file_io.hpp"
+#include "engine/io/start.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 

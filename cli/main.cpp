@@ -4,8 +4,8 @@
 // (the shell's 128 + SIGINT; the command prints its partial report first).
 #include "cli/commands.hpp"
 
-#include "engine/model_rules.hpp"
 #include "geometry/errors.hpp"
+#include "model/model_rules.hpp"
 
 #include <iostream>
 #include <map>

@@ -1,13 +1,13 @@
 // `ascat search`: the adversarial explorer.  Parses the options into a
-// search request (engine/search.hpp), runs it, and reports its outcome as
-// text or JSON; the questions (engine/question.hpp) and the strategy of
+// search request (engine/search/search.hpp), runs it, and reports its outcome as
+// text or JSON; the questions (engine/search/question.hpp) and the strategy of
 // active robots live in the engine.
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
-#include "engine/checkpoint.hpp"
-#include "engine/file_io.hpp"
-#include "engine/search.hpp"
-#include "engine/start.hpp"
+#include "engine/io/checkpoint.hpp"
+#include "engine/io/file_io.hpp"
+#include "engine/io/start.hpp"
+#include "engine/search/search.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
@@ -284,7 +284,7 @@ ExplorationLimits exploration_limits(const po::variables_map& vm) {
 
 /// Every check of the options, before any work.  `outputs` gets --witness,
 /// checked now and written at the end with the run's other outputs
-/// (engine/file_io.hpp), all or none.
+/// (engine/io/file_io.hpp), all or none.
 SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkpoint, OutputFiles& outputs) {
   SearchCommand c;
   c.setup = resolve_setup(vm);

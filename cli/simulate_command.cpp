@@ -2,9 +2,9 @@
 // several seeds, and reports each run and a summary.
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
-#include "engine/file_io.hpp"
-#include "engine/simulator.hpp"
-#include "engine/start.hpp"
+#include "engine/io/file_io.hpp"
+#include "engine/io/start.hpp"
+#include "engine/simulate/simulator.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
@@ -15,7 +15,9 @@
 
 namespace ascat::cli {
 
-int run_simulate(const std::vector<std::string>& args) {
+namespace {
+
+po::options_description simulate_options() {
   po::options_description d("ascat simulate");
   add_algorithm_options(d);
   add_model_options(d);
@@ -29,87 +31,125 @@ int run_simulate(const std::vector<std::string>& args) {
       ("csv", po::value<std::string>(), "write one CSV line per run to FILE")
       ("trace", po::value<std::string>(), "write the first run's steps as JSON lines to FILE")
       ("quiet", "print the summary only");
-  po::variables_map vm;
-  if (!parse_command("simulate", d, args, vm)) return 0;
+  return d;
+}
 
-  Setup s = resolve_setup(vm);
-  SchedulerOptions so;
-  so.frames = parse_frame_family(vm["frames"].as<std::string>());
-  const std::string sched = vm["scheduler"].as<std::string>();
-  make_scheduler(sched, so);  // validates the name before any output
-  const std::size_t runs = vm["runs"].as<std::size_t>();
-  if (runs < 1) throw InputError("--runs must be at least 1");
-  const std::uint64_t seed0 = vm["seed"].as<std::uint64_t>();
-  if (runs - 1 > std::numeric_limits<std::uint64_t>::max() - seed0) {
+/// What the command line asked, validated before any output.
+struct SimulateCommand {
+  Setup setup;
+  SchedulerOptions scheduler_options;
+  std::string scheduler;
+  std::size_t runs = 1;
+  std::uint64_t seed0 = 1;
+  SimulationOptions options;
+  std::string start_spec;
+  bool quiet = false;
+  bool trace = false;
+};
+
+SimulateCommand make_command(const po::variables_map& vm, OutputFiles& outputs) {
+  SimulateCommand c;
+  c.setup = resolve_setup(vm);
+  c.scheduler_options.frames = parse_frame_family(vm["frames"].as<std::string>());
+  c.scheduler = vm["scheduler"].as<std::string>();
+  make_scheduler(c.scheduler, c.scheduler_options);  // validates the name before any output
+  c.runs = vm["runs"].as<std::size_t>();
+  if (c.runs < 1) throw InputError("--runs must be at least 1");
+  c.seed0 = vm["seed"].as<std::uint64_t>();
+  if (c.runs - 1 > std::numeric_limits<std::uint64_t>::max() - c.seed0) {
     // The seeds seed0 .. seed0 + runs - 1 would wrap around to 0.
-    throw InputError("--runs " + std::to_string(runs) + " from --seed " + std::to_string(seed0) +
+    throw InputError("--runs " + std::to_string(c.runs) + " from --seed " + std::to_string(c.seed0) +
                      " goes past the largest seed " + std::to_string(std::numeric_limits<std::uint64_t>::max()));
   }
-  SimulationOptions opt;
-  opt.max_steps = vm["max-steps"].as<std::size_t>();
-  opt.expansion = s.expansion;
-  const std::string start_spec = vm["start"].as<std::string>();
+  c.options.max_steps = vm["max-steps"].as<std::size_t>();
+  c.options.expansion = c.setup.expansion;
+  c.start_spec = vm["start"].as<std::string>();
   {
-    Rng probe(seed0);
-    make_start(start_spec, s.robots, s.model, probe);  // validates before any output
+    Rng probe(c.seed0);
+    make_start(c.start_spec, c.setup.robots, c.setup.model, probe);  // validates before any output
   }
-  const bool quiet = vm.count("quiet") > 0;
+  c.quiet = vm.count("quiet") > 0;
+  c.trace = vm.count("trace") > 0;
   // Every output path is checked before the first run and before the
   // report, so that a bad --trace path fails at once instead of after the
   // work, and the outputs are written together at the end: all or none.
-  OutputFiles outputs;
   if (vm.count("csv")) outputs.add("--csv", vm["csv"].as<std::string>());
-  if (vm.count("trace")) outputs.add("--trace", vm["trace"].as<std::string>());
+  if (c.trace) outputs.add("--trace", vm["trace"].as<std::string>());
   outputs.check();
+  return c;
+}
 
-  std::ostringstream csv, trace;
-  csv << "run,seed,scattered,steps,computes,rounds,coins\n";
-  AlgorithmSpec spec = s.algorithm->spec();
+void print_header(const SimulateCommand& c) {
+  const AlgorithmSpec spec = c.setup.algorithm->spec();
   std::ostringstream alg;
   alg << spec.name;
   for (const auto& [k, v] : spec.params) alg << " " << k << "=" << v;
-  std::cout << "algorithm: " << alg.str() << "\nmodel: " << describe(s.model) << "\nscheduler: " << sched
-            << " (frames " << to_string(so.frames) << ")\nstart: " << start_spec << ", " << s.robots
-            << " robots\nseeds: " << seed0 << ".." << seed0 + runs - 1 << "\n";
-  if (!quiet) std::cout << "run seed scattered steps computes rounds coins\n";
+  std::cout << "algorithm: " << alg.str() << "\nmodel: " << describe(c.setup.model) << "\nscheduler: " << c.scheduler
+            << " (frames " << to_string(c.scheduler_options.frames) << ")\nstart: " << c.start_spec << ", "
+            << c.setup.robots << " robots\nseeds: " << c.seed0 << ".." << c.seed0 + c.runs - 1 << "\n";
+  if (!c.quiet) std::cout << "run seed scattered steps computes rounds coins\n";
+}
 
+/// The sums over the runs, and the CSV and trace outputs.
+struct Totals {
   std::size_t scattered = 0, steps = 0, rounds = 0;
-  Rational coins(0);
+  Rational coins{0};
   bool exact = true;
-  for (std::size_t r = 0; r < runs; ++r) {
-    Rng rng(seed0 + r);
-    const Configuration start = make_start(start_spec, s.robots, s.model, rng);
-    auto scheduler = make_scheduler(sched, so);
-    TraceSink sink;
-    if (r == 0 && vm.count("trace")) sink = [&](const Json& j) { trace << j.dump() << "\n"; };
-    const RunResult res = simulate(start, s.model, *s.algorithm, *scheduler, rng, opt, sink);
-    scattered += res.scattered;
-    steps += res.steps;
-    rounds += res.rounds;
-    coins += res.coins;
-    exact = exact && res.exact;
-    std::ostringstream line;
-    line << (r + 1) << "," << res.seed << "," << (res.scattered ? "yes" : "no") << "," << res.steps << ","
-         << res.computes << "," << res.rounds << "," << format_rational(res.coins);
-    csv << line.str() << "\n";
-    if (!quiet) {
-      std::string l = line.str();
-      for (char& c : l) if (c == ',') c = ' ';
-      std::cout << l << "\n";
-    }
+  std::ostringstream csv, trace;
+};
+
+/// Runs seed seed0 + r, adds it to `t` and prints its line unless quiet.
+void run_one(const SimulateCommand& c, std::size_t r, Totals& t) {
+  Rng rng(c.seed0 + r);
+  const Configuration start = make_start(c.start_spec, c.setup.robots, c.setup.model, rng);
+  auto scheduler = make_scheduler(c.scheduler, c.scheduler_options);
+  TraceSink sink;
+  if (r == 0 && c.trace) sink = [&](const Json& j) { t.trace << j.dump() << "\n"; };
+  const RunResult res = simulate(start, c.setup.model, *c.setup.algorithm, *scheduler, rng, c.options, sink);
+  t.scattered += res.scattered;
+  t.steps += res.steps;
+  t.rounds += res.rounds;
+  t.coins += res.coins;
+  t.exact = t.exact && res.exact;
+  std::ostringstream line;
+  line << (r + 1) << "," << res.seed << "," << (res.scattered ? "yes" : "no") << "," << res.steps << ","
+       << res.computes << "," << res.rounds << "," << format_rational(res.coins);
+  t.csv << line.str() << "\n";
+  if (!c.quiet) {
+    std::string l = line.str();
+    for (char& ch : l) if (ch == ',') ch = ' ';
+    std::cout << l << "\n";
   }
-  const double n = static_cast<double>(runs);
-  std::cout << "scattered: " << scattered << "/" << runs << " runs"
-            << (scattered < runs ? " (the others hit --max-steps " + std::to_string(opt.max_steps) + ")" : "")
+}
+
+void print_summary(const SimulateCommand& c, const Totals& t) {
+  const double n = static_cast<double>(c.runs);
+  std::cout << "scattered: " << t.scattered << "/" << c.runs << " runs"
+            << (t.scattered < c.runs ? " (the others hit --max-steps " + std::to_string(c.options.max_steps) + ")" : "")
             << "\n"
-            << std::fixed << std::setprecision(2) << "mean steps: " << static_cast<double>(steps) / n
-            << ", mean rounds: " << static_cast<double>(rounds) / n
-            << ", mean coins: " << to_double(coins) / n << "\n";
-  if (!exact) {
+            << std::fixed << std::setprecision(2) << "mean steps: " << static_cast<double>(t.steps) / n
+            << ", mean rounds: " << static_cast<double>(t.rounds) / n
+            << ", mean coins: " << to_double(t.coins) / n << "\n";
+  if (!t.exact) {
     std::cout << "note: the distribution is a rational approximation (inverse-square weights): not exact\n";
   }
-  if (outputs.has("--csv")) outputs.stage("--csv", csv.str());
-  if (outputs.has("--trace")) outputs.stage("--trace", trace.str());
+}
+
+}  // namespace
+
+int run_simulate(const std::vector<std::string>& args) {
+  const po::options_description d = simulate_options();
+  po::variables_map vm;
+  if (!parse_command("simulate", d, args, vm)) return 0;
+  OutputFiles outputs;
+  const SimulateCommand c = make_command(vm, outputs);
+  Totals t;
+  t.csv << "run,seed,scattered,steps,computes,rounds,coins\n";
+  print_header(c);
+  for (std::size_t r = 0; r < c.runs; ++r) run_one(c, r, t);
+  print_summary(c, t);
+  if (outputs.has("--csv")) outputs.stage("--csv", t.csv.str());
+  if (outputs.has("--trace")) outputs.stage("--trace", t.trace.str());
   outputs.commit();
   return 0;
 }

@@ -1,12 +1,12 @@
 // `ascat verify FILE`: reads an `ascat-witness/1` certificate
-// (engine/certificate.hpp) and re-checks it from scratch
-// (engine/certificate_check.hpp; docs/certificates.md).  Prints
+// (engine/certificate/certificate.hpp) and re-checks it from scratch
+// (engine/certificate/certificate_check.hpp; docs/certificates.md).  Prints
 // `VALID` (exit 0) or `INVALID: reason` (exit 1); a malformed or unreadable
 // file is an InputError (exit 2, in main()).  Ctrl-C stops it within about
 // a second: "interrupted", exit 130.
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
-#include "engine/certificate_check.hpp"
+#include "engine/certificate/certificate_check.hpp"
 #include "geometry/errors.hpp"
 
 #include <unistd.h>

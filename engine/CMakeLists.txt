@@ -1,11 +1,23 @@
+# The engine, one folder per part (docs/architecture.md): io (files, JSON,
+# checkpoints, start configurations, the monitor) → simulate; io → analysis
+# (the immutable game graph and its end components) → explore (store,
+# successor generators, builder) → certificate (writer, reader, checker) →
+# search (questions, the fewest-robots strategy).  The questions are those of
+# search/questions.def.
+include(registered_names)
+ascat_registered_names(question_names search/questions.def ASCAT_QUESTION)
+set(question_sources)
+foreach(name IN LISTS question_names)
+  list(APPEND question_sources search/question_${name}.cpp)
+endforeach()
 add_library(ascat_engine
-  model_rules.cpp json_io.cpp start.cpp sample_outcome.cpp simulator.cpp
-  state_store.cpp successor_generator.cpp integer_successors.cpp next_state_generator.cpp explorer.cpp end_components.cpp good_end_component.cpp
-  witness_writer.cpp concrete_path.cpp robot_subsets.cpp
-  monitor.cpp checkpoint.cpp
-  certificate_check.cpp certificate.cpp strong_components.cpp
-  file_io.cpp
-  search.cpp question.cpp question_registry.cpp question_scatter.cpp question_safe_zone.cpp question_new_multiplicity.cpp
-  # ENGINE SOURCES
-)
-target_link_libraries(ascat_engine PUBLIC ascat_schedulers nlohmann_json::nlohmann_json Boost::graph Threads::Threads)
+  io/file_io.cpp io/json_io.cpp io/checkpoint.cpp io/monitor.cpp io/start.cpp
+  simulate/sample_outcome.cpp simulate/simulator.cpp
+  analysis/strong_components.cpp analysis/end_components.cpp analysis/good_end_component.cpp
+  explore/state_store.cpp explore/successor_generator.cpp explore/integer_successors.cpp
+  explore/next_state_generator.cpp explore/explorer.cpp
+  certificate/certificate.cpp certificate/certificate_check.cpp certificate/witness_writer.cpp
+  certificate/concrete_path.cpp
+  search/question.cpp search/question_registry.cpp search/search.cpp search/robot_subsets.cpp
+  ${question_sources})
+target_link_libraries(ascat_engine PUBLIC ascat_schedulers nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,2 +1,4 @@
+# The adversary side: the schedulers of a simulation and the proposals the
+# explorer's scheduler may make (in one order, proposal_kinds.hpp).
 add_library(ascat_schedulers rng.cpp scheduler.cpp proposal_kinds.cpp proposals.cpp)
 target_link_libraries(ascat_schedulers PUBLIC ascat_algorithms)

@@ -17,7 +17,7 @@
 #include "algorithms/distribution.hpp"
 #include "geometry/point.hpp"
 #include "geometry/similarity.hpp"
-#include "schedulers/step.hpp"
+#include "model/step.hpp"
 
 #include <algorithm>
 #include <cstddef>

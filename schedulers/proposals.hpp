@@ -7,7 +7,7 @@
 
 #include "algorithms/algorithm.hpp"
 #include "geometry/configuration.hpp"
-#include "schedulers/step.hpp"
+#include "model/step.hpp"
 
 #include <string>
 #include <vector>

@@ -4,10 +4,10 @@
 /// (rather than all of them, as the explorer does).  A scheduler may keep
 /// memory (schedulers are functions of the whole history in the paper).
 
-#include "algorithms/model.hpp"
 #include "geometry/configuration.hpp"
+#include "model/model.hpp"
+#include "model/step.hpp"
 #include "schedulers/rng.hpp"
-#include "schedulers/step.hpp"
 
 #include <memory>
 #include <string>

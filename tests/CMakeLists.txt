@@ -5,11 +5,20 @@ function(ascat_test path)
   string(REPLACE "/" "_" prefix "${dir}")
   set(target "${prefix}_${name}")
   add_executable(${target} ${path})
-  target_link_libraries(${target} PRIVATE ascat_engine GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ascat_engine Boost::graph GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     ASCAT_BINARY="$<TARGET_FILE:ascat>" ASCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# The layers (docs/architecture.md): no include goes up, and the check
+# rejects a tree where one does.
+add_test(NAME layers.IncludesGoDown
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+add_test(NAME layers.AnUpwardIncludeFails
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers-upward
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
+set_tests_properties(layers.AnUpwardIncludeFails PROPERTIES WILL_FAIL TRUE)
 
 # The fuzz harnesses and their seed corpora (tests fuzz.<harness>).
 add_subdirectory(fuzz)
@@ -17,6 +26,14 @@ add_subdirectory(fuzz)
 ascat_test(geometry/text_io_test.cpp)
 ascat_test(geometry/similarity_test.cpp)
 ascat_test(geometry/segment_test.cpp)
+ascat_test(geometry/convex_hull_test.cpp)
+ascat_test(geometry/rational_sqrt_test.cpp)
+ascat_test(geometry/configuration_test.cpp)
+ascat_test(geometry/canonical_form_test.cpp)
+ascat_test(geometry/integer_configuration_test.cpp)
+
+ascat_test(model/model_rules_test.cpp)
+
 ascat_test(algorithms/alg1_test.cpp)
 ascat_test(algorithms/table_test.cpp)
 ascat_test(algorithms/alg2_test.cpp)
@@ -25,34 +42,36 @@ ascat_test(algorithms/dp09_test.cpp)
 ascat_test(algorithms/cdpim10_test.cpp)
 ascat_test(algorithms/bt17_test.cpp)
 ascat_test(algorithms/registry_test.cpp)
-ascat_test(engine/certificate_check_test.cpp)
-ascat_test(cli/verify_cli_test.cpp)
-ascat_test(geometry/convex_hull_test.cpp)
-ascat_test(geometry/rational_sqrt_test.cpp)
-ascat_test(geometry/configuration_test.cpp)
-ascat_test(geometry/canonical_form_test.cpp)
-ascat_test(geometry/integer_configuration_test.cpp)
+
 ascat_test(schedulers/scheduler_test.cpp)
 ascat_test(schedulers/rng_test.cpp)
 ascat_test(schedulers/proposals_test.cpp)
-ascat_test(engine/model_rules_test.cpp)
-ascat_test(engine/json_io_test.cpp)
-ascat_test(engine/start_test.cpp)
-ascat_test(engine/simulator_test.cpp)
-ascat_test(engine/state_store_test.cpp)
-ascat_test(engine/explorer_test.cpp)
-ascat_test(engine/integer_successors_test.cpp)
-ascat_test(engine/robot_subsets_test.cpp)
-ascat_test(engine/end_components_test.cpp)
-ascat_test(engine/monitor_test.cpp)
-ascat_test(engine/checkpoint_test.cpp)
+
+ascat_test(engine/io/json_io_test.cpp)
+ascat_test(engine/io/start_test.cpp)
+ascat_test(engine/io/monitor_test.cpp)
+ascat_test(engine/io/checkpoint_test.cpp)
+ascat_test(engine/io/file_io_test.cpp)
+
+ascat_test(engine/simulate/simulator_test.cpp)
+
+ascat_test(engine/analysis/end_components_test.cpp)
+ascat_test(engine/analysis/strong_components_test.cpp)
+
+ascat_test(engine/explore/state_store_test.cpp)
+ascat_test(engine/explore/explorer_test.cpp)
+ascat_test(engine/explore/integer_successors_test.cpp)
+
+ascat_test(engine/certificate/certificate_check_test.cpp)
+ascat_test(engine/certificate/certificate_test.cpp)
+
+ascat_test(engine/search/robot_subsets_test.cpp)
+ascat_test(engine/search/search_test.cpp)
+ascat_test(engine/search/question_test.cpp)
+
+ascat_test(cli/verify_cli_test.cpp)
 ascat_test(cli/limits_cli_test.cpp)
 ascat_test(cli/cli_test.cpp)
 ascat_test(cli/search_cli_test.cpp)
-ascat_test(engine/file_io_test.cpp)
 ascat_test(cli/bad_input_test.cpp)
 ascat_test(cli/golden_test.cpp)
-ascat_test(engine/search_test.cpp)
-ascat_test(engine/question_test.cpp)
-ascat_test(engine/certificate_test.cpp)
-ascat_test(engine/strong_components_test.cpp)

@@ -3,8 +3,8 @@
 
 #include "algorithms/algorithm.hpp"
 #include "algorithms/u_sequence.hpp"
-#include "algorithms/view.hpp"
 #include "geometry/errors.hpp"
+#include "model/view.hpp"
 
 #include <gtest/gtest.h>
 #include "tests/support/exact_values.hpp"

@@ -3,7 +3,7 @@
 // applies to parameters, and what the catalogue holds.
 #include "algorithms/algorithm.hpp"
 
-#include "engine/explorer.hpp"
+#include "engine/explore/explorer.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 

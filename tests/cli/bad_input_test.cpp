@@ -7,10 +7,9 @@
 // arguments need no quoting.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <sys/resource.h>
+#include "tests/support/subprocess.hpp"
+
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,33 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;  ///< exit status, or -1 when killed or hung
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void put(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) v.push_back(w);
-  return v;
-}
-
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
-
-/// Limits for the child process.
-struct Limits {
-  rlim_t address_space = RLIM_INFINITY;  ///< RLIMIT_AS in bytes
-};
+using namespace ascat::testing;
 
 /// A fresh directory per test: `io/` receives the outputs and must stay
 /// empty after a rejected command; the captured streams live beside it.
@@ -82,60 +55,17 @@ protected:
     return v;
   }
 
-  Result run(const std::vector<std::string>& args, Limits limits = {}) {
-    std::vector<std::string> argv_s{ASCAT_BINARY};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const std::string out = in("stdout"), err = in("stderr");
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const int i = ::open("/dev/null", O_RDONLY);
-      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (i < 0 || o < 0 || e < 0) ::_exit(127);
-      ::dup2(i, 0);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      if (limits.address_space != RLIM_INFINITY) {
-        const struct rlimit r{limits.address_space, limits.address_space};
-        if (::setrlimit(RLIMIT_AS, &r) != 0) ::_exit(127);
-      }
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-    Result r;
-    // Not a timing test: the deadline only turns a hang (a FIFO opened
-    // without a writer) into a failure instead of a stuck suite.
-    const auto t0 = std::chrono::steady_clock::now();
-    while (true) {
-      int raw = 0;
-      const pid_t w = ::waitpid(pid, &raw, WNOHANG);
-      if (w == pid) {
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        break;
-      }
-      if (w < 0 || std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60)) {
-        ::kill(pid, SIGKILL);
-        ::waitpid(pid, &raw, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  Result run(const std::string& args, Limits limits = {}) { return run(words(args), limits); }
+  // The captured streams go to temp_dir(), outside io/.
+  RunResult run(const std::vector<std::string>& args, const RunOptions& limits = {}) { return run_ascat(args, limits); }
+  RunResult run(const std::string& args, const RunOptions& limits = {}) { return run_ascat(args, limits); }
 
   /// The promise for bad input: status 2, one stderr line containing
   /// `needle` (the option or input at fault), nothing on stdout, and no file
   /// in the output directory.
-  void expect_bad(const std::vector<std::string>& args, const std::string& needle, Limits limits = {}) {
+  void expect_bad(const std::vector<std::string>& args, const std::string& needle, RunOptions limits = {}) {
     std::string cmd;
     for (const std::string& a : args) cmd += " " + a;
-    const Result r = run(args, limits);
+    const RunResult r = run(args, limits);
     EXPECT_EQ(r.status, 2) << "ascat" << cmd << "\nstdout: " << r.out << "\nstderr: " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << "ascat" << cmd << "\nstderr: " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << "ascat" << cmd << "\nexpected '" << needle << "' in: " << r.err;
@@ -144,7 +74,7 @@ protected:
     fs::remove_all(root_ / "io");
     fs::create_directories(root_ / "io");
   }
-  void expect_bad(const std::string& args, const std::string& needle, Limits limits = {}) {
+  void expect_bad(const std::string& args, const std::string& needle, RunOptions limits = {}) {
     expect_bad(words(args), needle, limits);
   }
 
@@ -195,7 +125,7 @@ TEST_F(BadInput, StrayOperandsAreRejected) {
   expect_bad(simulate("junk"), "unexpected argument 'junk' (ascat simulate takes no operands");
   expect_bad("algorithms junk", "unexpected argument 'junk'");
   const std::string w = in("w.json");
-  put(w, "{}");
+  spill(w, "{}");
   expect_bad(std::vector<std::string>{"verify", w, "extra"}, "unexpected argument 'extra' (ascat verify takes one operand");
 }
 
@@ -206,13 +136,13 @@ TEST_F(BadInput, ConfigMustBeARegularIniFile) {
   // A start file given as --config: Boost reads its one bracketed line as
   // a section and would change nothing.
   const std::string array = in("start.json");
-  put(array, R"([{"l":"0,0","d":"0,0"},{"l":"1,0","d":"1,0"}])");
+  spill(array, R"([{"l":"0,0","d":"0,0"},{"l":"1,0","d":"1,0"}])");
   expect_bad(simulate("--config " + array), "--config file '" + array + "': line 1");
   const std::string object = in("opts.json");
-  put(object, "{\n  \"robots\": 4\n}\n");
+  spill(object, "{\n  \"robots\": 4\n}\n");
   expect_bad(simulate("--config " + object), "is not 'key = value', '[section]' or a comment");
   const std::string binary = in("bin.ini");
-  put(binary, "robots = 4\n\x7f" "ELF\x01\x02=\x03\n");
+  spill(binary, "robots = 4\n\x7f" "ELF\x01\x02=\x03\n");
   expect_bad(simulate("--config " + binary), "line 2");
   // A FIFO without a writer: refused at once, without blocking.
   const std::string fifo = in("fifo.ini");
@@ -223,13 +153,13 @@ TEST_F(BadInput, ConfigMustBeARegularIniFile) {
 
 TEST_F(BadInput, ConfigValuesAreCheckedLikeTheCommandLine) {
   const std::string ini = in("opts.ini");
-  put(ini, "# comment\n\nruns = -3\n");
+  spill(ini, "# comment\n\nruns = -3\n");
   expect_bad(simulate("--config " + ini), "--runs must be a non-negative integer, not '-3' (in --config file '" + ini);
-  put(ini, "robotz = 4\n");
+  spill(ini, "robotz = 4\n");
   expect_bad(simulate("--config " + ini), "--config file '" + ini + "': ");
   // The positive control: comments, blank lines and spaces are INI.
-  put(ini, "# five runs\n\nruns = 5   # trailing comment\n  seed=2\n");
-  const Result r = run("simulate --quiet --config " + ini);
+  spill(ini, "# five runs\n\nruns = 5   # trailing comment\n  seed=2\n");
+  const RunResult r = run("simulate --quiet --config " + ini);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("seeds: 2..6\n"), std::string::npos) << r.out;
 }
@@ -265,7 +195,7 @@ TEST_F(BadInput, SimulateChecksEveryOutputBeforeTheRuns) {
   expect_bad("simulate --quiet --csv " + io("runs.csv") + " --trace " + fifo, "--trace file '" + fifo +
                                                                                    "': is not a regular file");
   // The positive control: both written, and nothing else.
-  const Result r = run("simulate --quiet --runs 3 --csv " + io("runs.csv") + " --trace " + io("t.jsonl"));
+  const RunResult r = run("simulate --quiet --runs 3 --csv " + io("runs.csv") + " --trace " + io("t.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(io_listing(), (std::vector<std::string>{"runs.csv", "t.jsonl"}));
 }
@@ -276,7 +206,7 @@ TEST_F(BadInput, SearchChecksTheCertificatePathBeforeSearching) {
   expect_bad("search --algorithm alg1 --u alternating --robots 3 --quiet --witness " + (root_ / "io").string(),
              "is a directory");
   // The positive control: the same search writes its certificate.
-  const Result r = run(search("--robots 3"));
+  const RunResult r = run(search("--robots 3"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("COUNTEREXAMPLE\n", 0), 0u) << r.out;
   EXPECT_EQ(io_listing(), std::vector<std::string>{"w.json"});
@@ -305,16 +235,16 @@ TEST_F(BadInput, OversizedStackIsBlamedOnStartBeforeAnyRobotIsBuilt) {
   // before being counted.  Under a 1 GiB address space such a build ends in
   // an out-of-memory failure (exit 1), not exit 2; sanitizer builds reserve
   // more address space than that, so they run without the limit.
-  Limits limits;
+  RunOptions limits;
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-  limits.address_space = rlim_t{1} << 30;
+  limits.address_space = std::size_t{1} << 30;
 #endif
   std::string stacks = "stacks:999999";
   for (int i = 0; i < 9; ++i) stacks += ",999999";
   for (const std::string& cmd : {simulate("--start " + stacks), simulate("--robots 5 --start " + stacks),
                                  search("--start " + stacks)}) {
     expect_bad(cmd, "--start " + stacks.substr(0, 20), limits);
-    const Result r = run(cmd, limits);
+    const RunResult r = run(cmd, limits);
     EXPECT_NE(r.err.find("more than 1000 robots"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("--robots"), std::string::npos) << r.err;
   }

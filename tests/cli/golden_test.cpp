@@ -122,7 +122,7 @@ TEST_P(Golden, OutputsAreUnchanged) {
   fs::create_directories(dir);
   std::string args = replace_all(c.arguments, "{dir}", dir.string());
   args = replace_all(args, "{src}", ASCAT_SOURCE_DIR);
-  const RunResult r = run_ascat(words(args), 300);
+  const RunResult r = run_ascat(words(args), RunOptions{300});
   ASSERT_GE(r.status, 0) << c.name << ": killed or timed out\n" << r.err;
 
   const std::string status = std::to_string(r.status) + "\n";

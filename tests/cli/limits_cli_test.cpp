@@ -11,9 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
+#include "tests/support/subprocess.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -33,109 +32,10 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-struct TempDir {
-  fs::path path;
-  TempDir() : path(fs::path(::testing::TempDir()) / ("ascat_limits_cli_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using namespace ascat::testing;
 
-std::string tmp(const std::string& name) {
-  static const TempDir d;
-  return (d.path / name).string();
-}
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spill(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-}
-
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) v.push_back(w);
-  return v;
-}
-
-struct Result {
-  int status = -1;  ///< exit status, or -1 when killed by a signal or the timeout
-  std::string out, err;
-};
-
-/// Starts ASCAT_BINARY with `args`; with `address_space` > 0, under that
-/// RLIMIT_AS (so that allocations fail with std::bad_alloc).
-pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err,
-            std::size_t address_space = 0) {
-  std::vector<std::string> argv_s{ASCAT_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int in = ::open("/dev/null", O_RDONLY);
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || o < 0 || e < 0) ::_exit(127);
-    ::dup2(in, 0);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    if (address_space > 0) {
-      const struct rlimit r{address_space, address_space};
-      if (::setrlimit(RLIMIT_AS, &r) != 0) ::_exit(126);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_for(pid_t pid, double timeout) {
-  const auto t0 = Clock::now();
-  while (true) {
-    int raw = 0;
-    const pid_t r = ::waitpid(pid, &raw, WNOHANG);
-    if (r == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    if (r < 0) return -1;
-    if (std::chrono::duration<double>(Clock::now() - t0).count() > timeout) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &raw, 0);
-      ADD_FAILURE() << "still running after " << timeout << " s: killed";
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
-
-Result run(const std::vector<std::string>& args, double timeout = 120) {
-  static int n = 0;
-  const std::string out = tmp("out" + std::to_string(n)), err = tmp("err" + std::to_string(n));
-  ++n;
-  Result r;
-  r.status = wait_for(spawn(args, out, err), timeout);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-Result run(const std::string& args, double timeout = 120) { return run(words(args), timeout); }
-
-std::string show(const std::string& cmd, const Result& r) {
-  return "command: ascat " + cmd + "\nexit: " + std::to_string(r.status) + "\nstdout:\n" + r.out + "stderr:\n" + r.err;
-}
-
-Json json_of(const std::string& cmd, const Result& r) {
+Json json_of(const std::string& cmd, const RunResult& r) {
   EXPECT_EQ(r.status, 0) << show(cmd, r);
   try {
     return Json::parse(r.out);
@@ -147,7 +47,7 @@ Json json_of(const std::string& cmd, const Result& r) {
 
 Json search_json(const std::string& args, double timeout = 120) {
   const std::string cmd = args + " --json --quiet";
-  return json_of(cmd, run(cmd, timeout));
+  return json_of(cmd, run_ascat(cmd, RunOptions{timeout}));
 }
 
 /// The report without what measures this run rather than the search.
@@ -158,7 +58,7 @@ Json comparable(Json j) {
 }
 
 void expect_refused(const std::string& cmd, const std::string& fragment) {
-  const Result r = run(cmd);
+  const RunResult r = run_ascat(cmd);
   EXPECT_EQ(r.status, 2) << show(cmd, r);
   EXPECT_TRUE(r.out.empty()) << show(cmd, r);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(cmd, r);
@@ -209,7 +109,7 @@ TEST(LimitsCli, AnAllocationFailureIsTheMemoryLimit) {
   // monitor knows of is reached: std::bad_alloc, caught where it happens
   // (the state is rolled back, the analysis stopped), gives the labelled
   // partial report, never "internal error".
-  const std::string out = tmp("as.out"), err = tmp("as.err");
+  const std::string out = temp_path("as.out"), err = temp_path("as.err");
   const pid_t pid = spawn(words(kPeriodic3 + " --max-states 100000000 --json --quiet"), out, err, 130u << 20);
   ASSERT_GT(pid, 0);
   const int status = wait_for(pid, 120);
@@ -225,10 +125,10 @@ TEST(LimitsCli, AnAllocationFailureIsTheMemoryLimit) {
 TEST(LimitsCli, TheDefaultMemoryLimitIsReported) {
   // Named in the report (which stays the same from run to run), its value
   // on the progress output.
-  Result r = run(kCase1 + " --quiet");
+  RunResult r = run_ascat(kCase1 + " --quiet");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find(", memory-limit default (90 % of the memory available)\n"), std::string::npos) << r.out;
-  r = run(kCase1);
+  r = run_ascat(kCase1);
   EXPECT_NE(r.err.find("[ascat] memory limit: "), std::string::npos) << r.err;
   const Json j = search_json(kCase1);
   EXPECT_EQ(j.at("memory_limit"), "default");
@@ -237,7 +137,7 @@ TEST(LimitsCli, TheDefaultMemoryLimitIsReported) {
 TEST(LimitsCli, CtrlCInsideAStateOfAThousandRobots) {
   // One state of 1000 robots takes minutes to expand (each successor's
   // canonical form is computed in GMP rationals).  SIGINT stops it inside.
-  const std::string out = tmp("k.out"), err = tmp("k.err");
+  const std::string out = temp_path("k.out"), err = temp_path("k.err");
   const pid_t pid = spawn(words("search --robots 1000 --u alternating --quiet"), out, err);
   ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -257,7 +157,7 @@ TEST(ResumeCli, AfterATimeLimitTheResumedSearchIsTheUninterruptedOne) {
   const std::string base = kPeriodic3 + " --max-states 300000";
   const Json whole = search_json(base);
   ASSERT_EQ(whole.at("stop"), "max-states");
-  const std::string dir = tmp("after-time-limit");
+  const std::string dir = temp_path("after-time-limit");
   const Json cut = search_json(base + " --checkpoint " + dir + " --time-limit 0.2");
   if (cut.at("stop") == "time-limit") {
     EXPECT_LT(cut.at("expanded").get<std::size_t>(), whole.at("expanded").get<std::size_t>());
@@ -276,8 +176,8 @@ TEST(ResumeCli, AfterATimeLimitTheResumedSearchIsTheUninterruptedOne) {
 TEST(ResumeCli, AfterSigkillTheResumedSearchIsTheUninterruptedOne) {
   const std::string base = kPeriodic3 + " --max-states 300000";
   const Json whole = search_json(base);
-  const std::string dir = tmp("sigkill");
-  const std::string out = tmp("sigkill.out"), err = tmp("sigkill.err");
+  const std::string dir = temp_path("sigkill");
+  const std::string out = temp_path("sigkill.out"), err = temp_path("sigkill.err");
   const pid_t pid = spawn(words(base + " --checkpoint " + dir + " --checkpoint-every 0.05 --json --quiet"), out, err);
   ASSERT_GT(pid, 0);
   // Killed as soon as the first checkpoint is there (or when it ends).
@@ -300,12 +200,12 @@ TEST(ResumeCli, AfterSigkillTheResumedSearchIsTheUninterruptedOne) {
 }
 
 TEST(ResumeCli, TheCertificateOfAResumedSearchIsByteIdentical) {
-  const std::string w0 = tmp("w0.json"), w1 = tmp("w1.json"), w2 = tmp("w2.json");
+  const std::string w0 = temp_path("w0.json"), w1 = temp_path("w1.json"), w2 = temp_path("w2.json");
   const Json whole = search_json(kCase1 + " --witness " + w0);
   ASSERT_EQ(whole.at("verdict"), "counterexample");
   // Checkpointed (often, and stopped by a deadline if it comes in time),
   // then resumed: the same certificate, byte for byte.
-  const std::string dir = tmp("certificate");
+  const std::string dir = temp_path("certificate");
   const Json first = search_json(kCase1 + " --checkpoint " + dir + " --checkpoint-every 0.001 --time-limit 0.005 --witness " + w1);
   const Json resumed = search_json("search --resume " + dir + " --time-limit 0 --witness " + w2);
   EXPECT_EQ(comparable(resumed), comparable(whole));
@@ -316,7 +216,7 @@ TEST(ResumeCli, TheCertificateOfAResumedSearchIsByteIdentical) {
   }
   // Resumed once more, from the checkpoint of the finished exploration:
   // only the analysis runs again.
-  const std::string w3 = tmp("w3.json");
+  const std::string w3 = temp_path("w3.json");
   const Json again = search_json("search --resume " + dir + " --witness " + w3);
   EXPECT_EQ(comparable(again), comparable(whole));
   EXPECT_EQ(slurp(w3), slurp(w0));
@@ -328,7 +228,7 @@ TEST(ResumeCli, TheFewestRobotsStrategyResumesInItsRounds) {
   const std::string base = "search --algorithm dp09 --start stacks:1,2 --question new-multiplicity --max-states 5000";
   const Json whole = search_json(base, 300);
   ASSERT_EQ(whole.at("strategy").at("rounds"), 2);
-  const std::string dir = tmp("strategy");
+  const std::string dir = temp_path("strategy");
   const Json cut = search_json(base + " --checkpoint " + dir + " --checkpoint-every 0.05 --time-limit 0.3", 300);
   if (cut.at("stop") == "time-limit") {
     EXPECT_LE(cut.at("strategy").at("searches").get<int>(), whole.at("strategy").at("searches").get<int>());
@@ -341,7 +241,7 @@ TEST(ResumeCli, ALimitInTheAnalysisGivesALabelledReportAndNoCertificate) {
   // A search checkpointed once explored, resumed with a deadline already
   // passed (it counts the first run too): the end-component analysis is
   // stopped at once -- deterministically.
-  const std::string dir = tmp("analysis");
+  const std::string dir = temp_path("analysis");
   search_json(kPeriodic3 + " --max-states 20000 --checkpoint " + dir);
   Json j = search_json("search --resume " + dir + " --time-limit 0.000001");
   EXPECT_EQ(j.at("stop"), "time-limit");
@@ -354,7 +254,7 @@ TEST(ResumeCli, ALimitInTheAnalysisGivesALabelledReportAndNoCertificate) {
   EXPECT_EQ(j.at("stop"), "memory-limit");
   EXPECT_EQ(j.at("stopped_in"), "analysis");
   // The human report says where it stopped.
-  Result r = run("search --resume " + dir + " --time-limit 0.000001 --quiet");
+  RunResult r = run_ascat("search --resume " + dir + " --time-limit 0.000001 --quiet");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("NO COUNTEREXAMPLE (incomplete: the end-component analysis was stopped by time-limit)", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("stopped: time-limit (in the end-component analysis)"), std::string::npos) << r.out;
@@ -362,14 +262,14 @@ TEST(ResumeCli, ALimitInTheAnalysisGivesALabelledReportAndNoCertificate) {
 
   // A counterexample found while exploring (a good end component of the
   // partial graph) stays one, but its certificate is not written.
-  const std::string case1 = tmp("analysis-case1"), w = tmp("analysis.json");
+  const std::string case1 = temp_path("analysis-case1"), w = temp_path("analysis.json");
   search_json(kCase1 + " --checkpoint " + case1);
   j = search_json("search --resume " + case1 + " --time-limit 0.000001 --witness " + w);
   EXPECT_EQ(j.at("verdict"), "counterexample");
   EXPECT_EQ(j.at("stop"), "time-limit");
   EXPECT_FALSE(j.contains("witness"));
   EXPECT_FALSE(fs::exists(w));
-  r = run("search --resume " + case1 + " --memory-limit 1 --quiet --witness " + w);
+  r = run_ascat("search --resume " + case1 + " --memory-limit 1 --quiet --witness " + w);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("COUNTEREXAMPLE\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("witness: not written (stopped: memory-limit"), std::string::npos) << r.out;
@@ -377,7 +277,7 @@ TEST(ResumeCli, ALimitInTheAnalysisGivesALabelledReportAndNoCertificate) {
 }
 
 TEST(ResumeCli, DamagedCheckpointsAreRefused) {
-  const std::string dir = tmp("damaged");
+  const std::string dir = temp_path("damaged");
   search_json(kPeriodic3 + " --max-states 20000 --checkpoint " + dir);
   const std::string file = dir + "/search.ckpt";
   const std::string good = slurp(file);
@@ -400,12 +300,12 @@ TEST(ResumeCli, DamagedCheckpointsAreRefused) {
   spill(file, bad);
   expect_refused("search --resume " + dir, "another build");
   spill(file, good);
-  EXPECT_EQ(run("search --resume " + dir + " --quiet").status, 0);
-  expect_refused("search --resume " + tmp("nowhere"), "no checkpoint");
+  EXPECT_EQ(run_ascat("search --resume " + dir + " --quiet").status, 0);
+  expect_refused("search --resume " + temp_path("nowhere"), "no checkpoint");
 }
 
 TEST(ResumeCli, OptionsWithResumeAndCheckpoint) {
-  const std::string dir = tmp("options");
+  const std::string dir = temp_path("options");
   search_json(kPeriodic3 + " --max-states 5000 --checkpoint " + dir);
   // The search's options come from the checkpoint.
   expect_refused("search --resume " + dir + " --robots 4", "--robots cannot be given with it");
@@ -413,7 +313,7 @@ TEST(ResumeCli, OptionsWithResumeAndCheckpoint) {
   expect_refused("search --resume " + dir + " --checkpoint " + dir, "--checkpoint cannot be given with it");
   // A directory holding a checkpoint is not started over.
   expect_refused(kPeriodic3 + " --checkpoint " + dir, "already holds a checkpoint");
-  expect_refused(kPeriodic3 + " --checkpoint " + tmp("missing") + "/deeper", "cannot create the directory");
+  expect_refused(kPeriodic3 + " --checkpoint " + temp_path("missing") + "/deeper", "cannot create the directory");
   expect_refused(kPeriodic3 + " --checkpoint-every 0", "--checkpoint-every");
   // Limits and outputs may be given.
   const Json j = search_json("search --resume " + dir + " --time-limit 100 --memory-limit 4000 --checkpoint-every 5");

@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/subprocess.hpp"
+
 #include "geometry/segment.hpp"
 #include "geometry/text_io.hpp"
 
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -35,125 +35,17 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+using namespace ascat::testing;
+
 // ---------------------------------------------------------------------------
 // Helpers
 
-/// A directory of this test process, removed when the process ends.
-struct TempDir {
-  fs::path path;
-  TempDir() : path(fs::path(::testing::TempDir()) / ("ascat_search_cli_" + std::to_string(::getpid()))) {
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string tmp(const std::string& name) {
-  static const TempDir d;
-  return (d.path / name).string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-bool exists(const std::string& path) { return fs::exists(path); }
-
-/// Splits a command line on spaces (no argument here contains one).
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  std::string w;
-  while (in >> w) v.push_back(w);
-  return v;
-}
-
-struct Result {
-  int status = -1;  ///< exit status, or -1 when killed by a signal
-  std::string out, err;
-  double seconds = 0;
-};
-
-/// Starts ASCAT_BINARY with `args`; stdout and stderr go to the files named.
-pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
-  std::vector<std::string> argv_s{ASCAT_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int in = ::open("/dev/null", O_RDONLY);
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || o < 0 || e < 0) ::_exit(127);
-    ::dup2(in, 0);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-/// Waits for `pid` at most `timeout` seconds (then kills it and reports -1).
-int wait_for(pid_t pid, double timeout) {
-  const auto t0 = Clock::now();
-  while (true) {
-    int raw = 0;
-    const pid_t r = ::waitpid(pid, &raw, WNOHANG);
-    if (r == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    if (r < 0) return -1;
-    if (std::chrono::duration<double>(Clock::now() - t0).count() > timeout) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &raw, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-}
-
-/// Runs the binary to completion (at most `timeout` seconds).
-Result run(const std::vector<std::string>& args, double timeout = 120) {
-  static int n = 0;
-  const std::string out = tmp("out" + std::to_string(n)), err = tmp("err" + std::to_string(n));
-  ++n;
-  const auto t0 = Clock::now();
-  const pid_t pid = spawn(args, out, err);
-  Result r;
-  r.status = wait_for(pid, timeout);
-  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
-
-Result run(const std::string& args, double timeout = 120) { return run(words(args), timeout); }
-
-std::string show(const std::string& cmd, const Result& r) {
-  return "command: ascat " + cmd + "\nexit: " + std::to_string(r.status) + "\nstdout:\n" + r.out + "stderr:\n" + r.err;
-}
-
-std::size_t lines(const std::string& s) {
-  std::size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 /// Runs a search with --json --quiet and parses its one line of output.
-Json search_json(const std::string& args, Result* raw = nullptr) {
-  const Result r = run(args + " --json --quiet");
+Json search_json(const std::string& args, RunResult* raw = nullptr) {
+  const RunResult r = run_ascat(args + " --json --quiet");
   if (raw) *raw = r;
   EXPECT_EQ(r.status, 0) << show(args + " --json --quiet", r);
   EXPECT_EQ(lines(r.out), 1u) << show(args, r);
@@ -166,19 +58,19 @@ Json search_json(const std::string& args, Result* raw = nullptr) {
 }
 
 /// `ascat verify FILE`.
-Result verify(const std::string& file) { return run(std::vector<std::string>{"verify", file}); }
+RunResult verify(const std::string& file) { return run_ascat(std::vector<std::string>{"verify", file}); }
 
 void expect_valid(const std::string& file, const std::string& what) {
-  const Result v = verify(file);
+  const RunResult v = verify(file);
   EXPECT_EQ(v.status, 0) << what << "\n" << show("verify " + file, v);
   EXPECT_EQ(v.out, "VALID\n") << what;
   EXPECT_TRUE(v.err.empty()) << what << ": " << v.err;
 }
 
 void expect_invalid(const Json& doc, const std::string& name, const std::string& what) {
-  const std::string f = tmp(name);
-  write(f, doc.dump(2) + "\n");
-  const Result v = verify(f);
+  const std::string f = temp_path(name);
+  spill(f, doc.dump(2) + "\n");
+  const RunResult v = verify(f);
   EXPECT_EQ(v.status, 1) << what << "\n" << show("verify " + f, v);
   EXPECT_EQ(v.out.rfind("INVALID: ", 0), 0u) << what << "\n" << v.out << v.err;
 }
@@ -200,8 +92,8 @@ const std::string kTable = "search --algorithm table --outcomes 1/2:0,0;1/2:1,0 
 /// The certificate of case 1 (the paper's non-sufficiency example), written once.
 const std::string& case1_witness() {
   static const std::string path = [] {
-    const std::string w = tmp("case1.json");
-    const Result r = run(kCase1 + " --quiet --witness " + w);
+    const std::string w = temp_path("case1.json");
+    const RunResult r = run_ascat(kCase1 + " --quiet --witness " + w);
     EXPECT_EQ(r.status, 0) << show(kCase1, r);
     return w;
   }();
@@ -215,14 +107,14 @@ const std::string& case1_witness() {
 // paper's non-sufficiency example: the scheduler wins, and the certificate it
 // writes is VALID.
 TEST(SearchCli, Alg1AlternatingThreeRobotsIsACounterexample) {
-  const std::string w = tmp("alt3.json");
+  const std::string w = temp_path("alt3.json");
   const std::string cmd = kCase1 + " --quiet --witness " + w;
-  const Result r = run(cmd);
+  const RunResult r = run_ascat(cmd);
   ASSERT_EQ(r.status, 0) << show(cmd, r);
   EXPECT_EQ(first_line(r.out), "COUNTEREXAMPLE") << r.out;
   EXPECT_NE(r.out.find("\nwitness: " + w + ": "), std::string::npos) << r.out;
   EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
-  ASSERT_TRUE(exists(w));
+  ASSERT_TRUE(fs::exists(w));
   const Json doc = Json::parse(slurp(w));
   EXPECT_EQ(doc.at("format"), "ascat-witness/1");
   EXPECT_EQ(doc.at("algorithm").at("name"), "alg1");
@@ -243,39 +135,39 @@ TEST(SearchCli, Alg1AlternatingTwoRobotsNoneComplete) {
   EXPECT_EQ(j.at("unexplored"), 0);
   EXPECT_EQ(j.at("good_end_components"), 0);
   // No counterexample, no certificate file.
-  const std::string w = tmp("alt2.json");
-  const Result r = run("search --algorithm alg1 --u alternating --robots 2 --quiet --witness " + w);
+  const std::string w = temp_path("alt2.json");
+  const RunResult r = run_ascat("search --algorithm alg1 --u alternating --robots 2 --quiet --witness " + w);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(first_line(r.out), "NO COUNTEREXAMPLE (complete)");
-  EXPECT_FALSE(exists(w));
+  EXPECT_FALSE(fs::exists(w));
   EXPECT_EQ(r.out.find("\nwitness: "), std::string::npos) << r.out;
 }
 
 // A periodic u sequence along one direction loses with 2 robots.
 TEST(SearchCli, PeriodicOneDirectionTwoRobotsCounterexample) {
-  const std::string w = tmp("per2.json");
+  const std::string w = temp_path("per2.json");
   const std::string cmd = "search --algorithm alg1 --u periodic:1,0;2,0 --robots 2";
   const Json j = search_json(cmd);
   EXPECT_EQ(j.at("verdict"), "counterexample");
-  const Result r = run(cmd + " --quiet --witness " + w);
+  const RunResult r = run_ascat(cmd + " --quiet --witness " + w);
   ASSERT_EQ(r.status, 0) << show(cmd, r);
   EXPECT_EQ(first_line(r.out), "COUNTEREXAMPLE");
-  ASSERT_TRUE(exists(w));
+  ASSERT_TRUE(fs::exists(w));
   expect_valid(w, cmd);
 }
 
 // Theorem 7: a table algorithm {1/2: stay, 1/2: local 1} without
 // multiplicity detection, from two robots on a line, does not scatter.
 TEST(SearchCli, TableAlgorithmTheorem7Counterexample) {
-  const std::string w = tmp("table.json");
+  const std::string w = temp_path("table.json");
   const Json j = search_json(kTable);
   EXPECT_EQ(j.at("verdict"), "counterexample");
   EXPECT_EQ(j.at("start"), "line");
   EXPECT_EQ(j.at("model").at("multiplicity"), "none");
-  const Result r = run(kTable + " --quiet --witness " + w);
+  const RunResult r = run_ascat(kTable + " --quiet --witness " + w);
   ASSERT_EQ(r.status, 0) << show(kTable, r);
   EXPECT_EQ(first_line(r.out), "COUNTEREXAMPLE");
-  ASSERT_TRUE(exists(w));
+  ASSERT_TRUE(fs::exists(w));
   expect_valid(w, kTable);
 }
 
@@ -289,7 +181,7 @@ TEST(SearchCli, PeriodicAroundOriginNoCounterexample) {
   EXPECT_EQ(j.at("complete"), true);
   // 3 robots: bounded; the human report says it is bounded evidence.
   const std::string three = "search --algorithm alg1 --u " + kPeriodic3 + " --robots 3 --max-states 20000 --quiet";
-  const Result r = run(three);
+  const RunResult r = run_ascat(three);
   ASSERT_EQ(r.status, 0) << show(three, r);
   EXPECT_NE(first_line(r.out), "COUNTEREXAMPLE") << r.out;
   EXPECT_EQ(first_line(r.out).rfind("NO COUNTEREXAMPLE (incomplete: ", 0), 0u) << r.out;
@@ -350,7 +242,7 @@ TEST(SearchCli, HumanReportShape) {
   for (const Case& c : {Case{kCase1, "counterexample"},
                         Case{"search --algorithm alg1 --u alternating --robots 2", "none-complete"},
                         Case{"search --algorithm alg1 --u " + kPeriodic3 + " --robots 3 --max-states 50", "none-incomplete"}}) {
-    const Result r = run(c.cmd + " --quiet");
+    const RunResult r = run_ascat(c.cmd + " --quiet");
     ASSERT_EQ(r.status, 0) << show(c.cmd, r);
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.out, m, head)) << r.out;
@@ -406,7 +298,7 @@ TEST(SearchCli, LimitsGivePartialResults) {
   EXPECT_EQ(j.at("complete"), false);
   EXPECT_EQ(j.at("stop"), "max-depth");
 
-  Result raw;
+  RunResult raw;
   j = search_json(base + " --max-states 2000000 --time-limit 0.001", &raw);
   EXPECT_LT(raw.seconds, 10.0);
   EXPECT_EQ(j.at("verdict"), "none-incomplete");
@@ -419,12 +311,12 @@ TEST(SearchCli, LimitsGivePartialResults) {
 // 10: same command, same bytes.
 
 TEST(SearchCli, DeterministicWitnessAndReport) {
-  const std::string w = tmp("det.json"), first = tmp("det_first.json");
+  const std::string w = temp_path("det.json"), first = temp_path("det_first.json");
   const std::string cmd = kCase1 + " --quiet --witness " + w;
-  const Result a = run(cmd);
+  const RunResult a = run_ascat(cmd);
   ASSERT_EQ(a.status, 0) << show(cmd, a);
   fs::rename(w, first);
-  const Result b = run(cmd);
+  const RunResult b = run_ascat(cmd);
   ASSERT_EQ(b.status, 0) << show(cmd, b);
   const std::string wa = slurp(first), wb = slurp(w);
   EXPECT_FALSE(wa.empty());
@@ -437,9 +329,9 @@ TEST(SearchCli, IntegerAndExactArithmeticGiveTheSameCertificate) {
   // The integer path is an optimisation: the certificate and every count
   // in the report must be the exact path's, byte for byte.
   for (const std::string& base : {kCase1, kTable}) {
-    const std::string wi = tmp("arith_int.json"), we = tmp("arith_exact.json");
-    const Result a = run(base + " --quiet --arithmetic integer-first --witness " + wi);
-    const Result b = run(base + " --quiet --arithmetic exact --witness " + we);
+    const std::string wi = temp_path("arith_int.json"), we = temp_path("arith_exact.json");
+    const RunResult a = run_ascat(base + " --quiet --arithmetic integer-first --witness " + wi);
+    const RunResult b = run_ascat(base + " --quiet --arithmetic exact --witness " + we);
     ASSERT_EQ(a.status, 0) << show(base, a);
     ASSERT_EQ(b.status, 0) << show(base, b);
     EXPECT_EQ(slurp(wi), slurp(we)) << base;
@@ -462,7 +354,7 @@ TEST(SearchCli, IntegerAndExactArithmeticGiveTheSameCertificate) {
 // 11: bad input exits 2 with one line on stderr and writes no file.
 
 TEST(SearchCli, BadInputExitsTwoWithOneLineAndNoWitness) {
-  const std::string w = tmp("bad.json");
+  const std::string w = temp_path("bad.json");
   struct Case {
     std::string args;
     bool add_witness;  // append --witness W (not when it would mask the error)
@@ -485,18 +377,18 @@ TEST(SearchCli, BadInputExitsTwoWithOneLineAndNoWitness) {
     std::remove(w.c_str());
     // A time limit keeps an accepted bad input from running long.
     const std::string cmd = "search " + c.args + (c.add_witness ? " --witness " + w : "") + " --time-limit 5";
-    const Result r = run(cmd, 30);
+    const RunResult r = run_ascat(cmd, RunOptions{30});
     EXPECT_EQ(r.status, 2) << show(cmd, r);
     EXPECT_EQ(lines(r.err), 1u) << show(cmd, r);
     EXPECT_NE(r.err.find("error"), std::string::npos) << show(cmd, r);
     EXPECT_TRUE(r.out.empty()) << show(cmd, r);
-    EXPECT_FALSE(exists(w)) << cmd;
+    EXPECT_FALSE(fs::exists(w)) << cmd;
   }
   // The messages name what is wrong.
-  EXPECT_NE(run("search --question nope").err.find("nope"), std::string::npos);
-  EXPECT_NE(run("search --fractions 1/x").err.find("1/x"), std::string::npos);
-  EXPECT_NE(run("search --question safe-zone").err.find("APART"), std::string::npos);
-  EXPECT_NE(run("search --min-move 1/10 --quotient similarity").err.find("translation"), std::string::npos);
+  EXPECT_NE(run_ascat("search --question nope").err.find("nope"), std::string::npos);
+  EXPECT_NE(run_ascat("search --fractions 1/x").err.find("1/x"), std::string::npos);
+  EXPECT_NE(run_ascat("search --question safe-zone").err.find("APART"), std::string::npos);
+  EXPECT_NE(run_ascat("search --min-move 1/10 --quotient similarity").err.find("translation"), std::string::npos);
 }
 
 // ---------------------------------------------------------------------------
@@ -504,7 +396,7 @@ TEST(SearchCli, BadInputExitsTwoWithOneLineAndNoWitness) {
 // there satisfies the checker's delta scale rule.
 
 TEST(SearchCli, MinMoveWithTableAlgorithm) {
-  const std::string w = tmp("delta.json");
+  const std::string w = temp_path("delta.json");
   const std::string cmd = kTable + " --min-move 1/10";
   const Json j = search_json(cmd);
   EXPECT_EQ(j.at("quotient"), "translation");
@@ -514,9 +406,9 @@ TEST(SearchCli, MinMoveWithTableAlgorithm) {
   // Seen when this test was written: counterexample.
   EXPECT_EQ(verdict, "counterexample");
   if (verdict == "counterexample") {
-    const Result r = run(cmd + " --quiet --witness " + w);
+    const RunResult r = run_ascat(cmd + " --quiet --witness " + w);
     ASSERT_EQ(r.status, 0) << show(cmd, r);
-    ASSERT_TRUE(exists(w));
+    ASSERT_TRUE(fs::exists(w));
     EXPECT_EQ(Json::parse(slurp(w)).at("model").at("min_move"), "1/10");
     expect_valid(w, cmd);
   }
@@ -533,7 +425,7 @@ TEST(SearchCli, SafeZoneQuestion) {
   EXPECT_EQ(j.at("question"), "safe-zone");
   ASSERT_TRUE(j.contains("path")) << j.dump();
   EXPECT_GE(j.at("path").size(), 1u);
-  const Result r = run(table + " --quiet");
+  const RunResult r = run_ascat(table + " --quiet");
   ASSERT_EQ(r.status, 0) << show(table, r);
   EXPECT_EQ(first_line(r.out), "COUNTEREXAMPLE");
   EXPECT_NE(r.out.find("\npath ("), std::string::npos) << r.out;
@@ -558,7 +450,7 @@ TEST(SearchCli, Dp09NewMultiplicityFromStacksOfTwoAndThree) {
   ASSERT_GE(path.size(), 4u);
   EXPECT_EQ(path.back().at("kind"), "move");
   // --active is refused for the fairness question.
-  const Result bad = run("search --algorithm dp09 --start stacks:2,3 --active 0,2");
+  const RunResult bad = run_ascat("search --algorithm dp09 --start stacks:2,3 --active 0,2");
   EXPECT_EQ(bad.status, 2) << show("--active with scatter", bad);
 }
 
@@ -589,9 +481,9 @@ TEST(SearchCli, PathQuestionsTryTheFewestRobotsFirst) {
   EXPECT_EQ(j.at("strategy").at("searches"), 1);
   EXPECT_EQ(j.at("strategy").at("active"), Json::array());
   // Refused: for the fairness question, and together with --active.
-  EXPECT_EQ(run("search --algorithm dp09 --strategy fewest-robots").status, 2);
-  EXPECT_EQ(run(cmd + " --strategy fewest-robots --active 0,1").status, 2);
-  EXPECT_EQ(run(cmd + " --strategy nope").status, 2);
+  EXPECT_EQ(run_ascat("search --algorithm dp09 --strategy fewest-robots").status, 2);
+  EXPECT_EQ(run_ascat(cmd + " --strategy fewest-robots --active 0,1").status, 2);
+  EXPECT_EQ(run_ascat(cmd + " --strategy nope").status, 2);
 }
 
 // ---------------------------------------------------------------------------
@@ -599,7 +491,7 @@ TEST(SearchCli, PathQuestionsTryTheFewestRobotsFirst) {
 
 TEST(SearchCli, VerifyRejectsTamperedWitness) {
   const std::string& w = case1_witness();
-  ASSERT_TRUE(exists(w));
+  ASSERT_TRUE(fs::exists(w));
   const Json doc = Json::parse(slurp(w));
   expect_valid(w, "untouched");
 
@@ -675,9 +567,9 @@ TEST(SearchCli, VerifyRejectsTamperedWitness) {
   }
   // A truncated file is malformed input.
   {
-    const std::string text = slurp(w), f = tmp("t_trunc.json");
-    write(f, text.substr(0, text.size() / 2));
-    const Result v = verify(f);
+    const std::string text = slurp(w), f = temp_path("t_trunc.json");
+    spill(f, text.substr(0, text.size() / 2));
+    const RunResult v = verify(f);
     EXPECT_EQ(v.status, 2) << show("verify " + f, v);
     EXPECT_TRUE(v.out.empty()) << v.out;
     EXPECT_FALSE(v.err.empty());
@@ -688,7 +580,7 @@ TEST(SearchCli, VerifyRejectsTamperedWitness) {
 // 15: Ctrl-C stops a long search with a partial report, exit 130 (128 + SIGINT).
 
 TEST(SearchCli, InterruptGivesPartialReport) {
-  const std::string out = tmp("int.out"), err = tmp("int.err");
+  const std::string out = temp_path("int.out"), err = temp_path("int.err");
   const std::vector<std::string> args =
       words("search --algorithm alg1 --u " + kPeriodic3 + " --robots 4 --max-states 10000000 --quiet");
   const pid_t pid = spawn(args, out, err);

@@ -3,8 +3,8 @@
 // hostile input files; and a sample of the systematic certificate mutants
 // (tests/support/certificate_mutants.hpp), whose exit status must match the
 // checker's verdict in-process.
-#include "engine/certificate_check.hpp"
-#include "engine/json_io.hpp"
+#include "engine/certificate/certificate_check.hpp"
+#include "engine/io/json_io.hpp"
 #include "tests/support/certificate_mutants.hpp"
 #include "tests/support/test_data.hpp"
 
@@ -29,7 +29,7 @@ using ascat::test::data_path;
 std::string slurp(const fs::path& p) { return ascat::test::file_text(p.string()); }
 
 // A hand-derived valid certificate, tests/data/table-stop-halfway.json
-// (certificate T of tests/engine/certificate_check_test.cpp): the table
+// (certificate T of tests/engine/certificate/certificate_check_test.cpp): the table
 // algorithm {1/2: stay, 1/2: local 1} on the line.  with_probability()
 // replaces the probability of the second outcome of the first compute.
 std::string with_probability(const std::string& p) {

@@ -1,7 +1,7 @@
 // Fuzz harness: certificates, through what `ascat verify` runs on a file's
-// text: parse_json() (engine/json_io.hpp), certificate_from_json()
-// (engine/certificate.hpp), then check_certificate()
-// (engine/certificate_check.hpp).  Expected outcomes: an InputError (a
+// text: parse_json() (engine/io/json_io.hpp), certificate_from_json()
+// (engine/certificate/certificate.hpp), then check_certificate()
+// (engine/certificate/certificate_check.hpp).  Expected outcomes: an InputError (a
 // malformed document), or a verdict.  Properties checked:
 //  - every message is one line: an InputError is short and has no control
 //    character but line breaks (cli/main.cpp turns those into spaces); an
@@ -15,7 +15,7 @@
 //    same verdict.
 // Inputs over 64 KiB are skipped: a certificate that large is legitimate
 // (the checker's work grows with it) and only slows the fuzzer down.
-#include "engine/certificate_check.hpp"
+#include "engine/certificate/certificate_check.hpp"
 #include "tests/fuzz/harness.hpp"
 
 using namespace ascat;

@@ -7,7 +7,7 @@
 //    canonical: it parses back to q, formats to itself, is never longer;
 //  - parse_point accepts exactly "x,y" of two rationals, with the same values;
 //  - the JSON readers agree with the text parsers.
-#include "engine/json_io.hpp"
+#include "engine/io/json_io.hpp"
 #include "geometry/text_io.hpp"
 #include "tests/fuzz/harness.hpp"
 

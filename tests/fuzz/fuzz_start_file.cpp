@@ -1,6 +1,6 @@
 // Fuzz harness: start configuration files, through what `--start FILE`
-// runs: make_start() on a file path (engine/start.hpp), which reads the file
-// with read_configuration_file() (engine/json_io.hpp) and checks it against
+// runs: make_start() on a file path (engine/io/start.hpp), which reads the file
+// with read_configuration_file() (engine/io/json_io.hpp) and checks it against
 // the model, once in the plane and once on the line.  The input is written
 // to a private temporary file first, so that the whole path is exercised,
 // reading included.  Properties checked:
@@ -9,8 +9,8 @@
 //    the line when it was accepted there (every y is 0), and survives
 //    to_json / configuration_from_json unchanged.
 // Inputs over 16 KiB are skipped (their work only grows with their size).
-#include "engine/json_io.hpp"
-#include "engine/start.hpp"
+#include "engine/io/json_io.hpp"
+#include "engine/io/start.hpp"
 #include "tests/fuzz/harness.hpp"
 
 #include <cstdlib>

@@ -1,8 +1,8 @@
 // The adversary's proposals: frames (coincidence frames) and stops.
 #include "schedulers/proposals.hpp"
 
-#include "engine/model_rules.hpp"
 #include "geometry/errors.hpp"
+#include "model/model_rules.hpp"
 
 #include <gtest/gtest.h>
 

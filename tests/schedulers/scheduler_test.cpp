@@ -3,9 +3,9 @@
 #include "schedulers/scheduler.hpp"
 
 #include "algorithms/algorithm.hpp"
-#include "engine/model_rules.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
+#include "model/model_rules.hpp"
 
 #include <gtest/gtest.h>
 

@@ -16,7 +16,7 @@
 // A mutant the checker accepts must be *equivalent* to the original
 // (equivalent_certificates() below).  Anything else accepted is a checker
 // bug, unless the test lists it as a known true variant.
-#include "engine/json_io.hpp"
+#include "engine/io/json_io.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/similarity.hpp"
 #include "geometry/text_io.hpp"

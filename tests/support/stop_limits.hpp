@@ -1,7 +1,7 @@
 #pragma once
 // Running a computation under a Monitor whose limit is already reached, to
-// see that the computation polls it (engine/monitor.hpp).
-#include "engine/monitor.hpp"
+// see that the computation polls it (engine/io/monitor.hpp).
+#include "engine/io/monitor.hpp"
 
 #include <optional>
 #include <thread>

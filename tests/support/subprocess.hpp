@@ -90,10 +90,29 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& out,
   return pid;
 }
 
-/// Waits for `pid` at most `timeout` seconds; then kills it.  Returns the
-/// exit status, or -1 when the child was killed (by a signal or the timeout).
+/// Writes `bytes` to the file `path`, replacing it.
+inline void spill(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+/// How much longer than a normal build a sanitized one runs the binary:
+/// the deadlines of wait_for(), which measure nothing, stretch with it.
+inline double timeout_scale() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return 4;
+#else
+  return 1;
+#endif
+}
+
+/// Waits for `pid` at most `timeout` seconds (times timeout_scale()).  No
+/// test here waits for a child to hang: one still running at the timeout is
+/// killed and the test fails (the deadline turns a hang into a failure, not
+/// into a stuck suite; it measures nothing).  Returns the exit status, or
+/// -1 when the child was killed (by a signal or the timeout).
 inline int wait_for(pid_t pid, double timeout) {
   using Clock = std::chrono::steady_clock;
+  timeout *= timeout_scale();
   const auto t0 = Clock::now();
   while (true) {
     int raw = 0;
@@ -103,6 +122,7 @@ inline int wait_for(pid_t pid, double timeout) {
     if (std::chrono::duration<double>(Clock::now() - t0).count() > timeout) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &raw, 0);
+      ADD_FAILURE() << "still running after " << timeout << " s: killed";
       return -1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -116,21 +136,44 @@ struct RunResult {
   double seconds = 0;  ///< wall time, for messages only
 };
 
-/// Runs ASCAT_BINARY with `args` to its end (at most `timeout` seconds).
-inline RunResult run_ascat(const std::vector<std::string>& args, double timeout = 120) {
+/// How a run is bounded.
+struct RunOptions {
+  double timeout = 120;           ///< seconds (wait_for)
+  std::size_t address_space = 0;  ///< RLIMIT_AS of the child in bytes; 0: none
+};
+
+/// Runs ASCAT_BINARY with `args` to its end.
+inline RunResult run_ascat(const std::vector<std::string>& args, const RunOptions& options = {}) {
   static int n = 0;
   const std::string out = temp_path("run" + std::to_string(n) + ".out");
   const std::string err = temp_path("run" + std::to_string(n) + ".err");
   ++n;
   const auto t0 = std::chrono::steady_clock::now();
   RunResult r;
-  r.status = wait_for(spawn(args, out, err), timeout);
+  r.status = wait_for(spawn(args, out, err, options.address_space), options.timeout);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.out = slurp(out);
   r.err = slurp(err);
   std::remove(out.c_str());
   std::remove(err.c_str());
   return r;
+}
+
+/// run_ascat() of a command line split on white space (words()).
+inline RunResult run_ascat(const std::string& args, const RunOptions& options = {}) {
+  return run_ascat(words(args), options);
+}
+
+/// The command and what it printed, for a failure message.
+inline std::string show(const std::string& cmd, const RunResult& r) {
+  return "command: ascat " + cmd + "\nexit: " + std::to_string(r.status) + "\nstdout:\n" + r.out + "stderr:\n" + r.err;
+}
+
+/// The number of lines of `s` (its newlines).
+inline std::size_t lines(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
 }
 
 }  // namespace ascat::testing

@@ -2,7 +2,7 @@
 // The fixtures of tests/data/: each is kept once, as a file, and read by
 // every test that needs it (ASCAT_SOURCE_DIR is the source tree, defined by
 // tests/CMakeLists.txt).
-#include "engine/json_io.hpp"
+#include "engine/io/json_io.hpp"
 
 #include <fstream>
 #include <sstream>

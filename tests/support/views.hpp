@@ -1,6 +1,6 @@
 #pragma once
 // A vision robot's view built by hand, shared by the algorithm tests.
-#include "algorithms/view.hpp"
+#include "model/view.hpp"
 
 #include <algorithm>
 #include <optional>

@@ -1,0 +1,270 @@
+#include "engine/certificate/witness_writer.hpp"
+
+#include "engine/analysis/strong_components.hpp"
+#include "engine/certificate/concrete_path.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <deque>
+#include <limits>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace ascat {
+
+namespace {
+
+constexpr std::size_t kFar = std::numeric_limits<std::size_t>::max();
+
+/// Chosen actions per state (indices into the explorer's listing of that state).
+using Choice = std::map<StateId, std::vector<std::size_t>>;
+
+/// True when the chosen actions, over their own states, are closed and
+/// strongly connected.
+bool strongly_connected(const GameGraph& g, const Choice& ch) {
+  std::map<StateId, std::uint32_t> index;
+  for (const auto& [s, _] : ch) index.emplace(s, static_cast<std::uint32_t>(index.size()));
+  ActionGraph listed;
+  for (const auto& [s, acts] : ch) {
+    for (std::size_t j : acts) {
+      const auto a = g.first_action(s) + j;
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+        poll_stop();
+        const auto it = index.find(g.targets[t]);
+        if (it == index.end()) return false;
+        listed.add_target(it->second);
+      }
+      listed.end_action();
+    }
+    listed.end_vertex();
+  }
+  std::vector<std::uint32_t> component(index.size());
+  return strong_components(listed.view(), component) == 1;
+}
+
+/// Reverse breadth-first distances to `target` over the kept actions of the
+/// component ("some outcome gets closer").
+std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndComponents& ec,
+                                            const std::vector<StateId>& states, StateId target) {
+  std::map<StateId, std::vector<StateId>> preds;
+  for (StateId s : states) {
+    poll_stop();
+    for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+      if (!ec.action_kept[a]) continue;
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) preds[g.targets[t]].push_back(s);
+    }
+  }
+  std::map<StateId, std::size_t> dist{{target, 0}};
+  std::deque<StateId> q{target};
+  while (!q.empty()) {
+    poll_stop();
+    const StateId u = q.front();
+    q.pop_front();
+    for (StateId p : preds[u]) {
+      if (dist.emplace(p, dist[u] + 1).second) q.push_back(p);
+    }
+  }
+  return dist;
+}
+
+/// A small closed, strongly connected sub-component.  Targets: a collision
+/// state c and, for every robot, the state of one of its computes (the one
+/// nearest to c).  Every listed state gets, for every target, a "progress"
+/// action (one with an outcome strictly closer to that target), and the
+/// target states their computes; the listed set is the closure from c.
+/// Inside an end component chance can never leave, and from every listed
+/// state each target is reached with positive probability through listed
+/// actions, so the listing is strongly connected; c reaches everything
+/// listed by construction.  At most robots + 2 actions per state.
+Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<StateId>& states) {
+  // Each distance map and the predecessor lists take about 160 bytes per
+  // state of the component; one map per target (robots + 1) is alive.
+  admit_allocation((g.robots + 2) * states.size() * 160);
+  StateId c = states.front();
+  for (StateId s : states) if (g.collision[s]) { c = s; break; }
+  const auto dist_c = distances_to(g, ec, states, c);
+  auto at = [](const std::map<StateId, std::size_t>& d, StateId s) {
+    const auto it = d.find(s);
+    return it == d.end() ? kFar : it->second;
+  };
+  std::vector<StateId> targets{c};
+  std::map<StateId, std::vector<std::size_t>> required;
+  for (std::size_t k = 0; k < g.robots; ++k) {
+    std::optional<std::pair<std::size_t, std::uint64_t>> best;
+    StateId where = c;
+    for (StateId s : states) {
+      poll_stop();
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (!ec.action_kept[a] || !g.actions[a].compute || g.actions[a].robot != k) continue;
+        const std::pair<std::size_t, std::uint64_t> key{at(dist_c, s), a};
+        if (!best || key < *best) { best = key; where = s; }
+      }
+    }
+    assert(best);
+    required[where].push_back(best->second - g.first_action(where));
+    if (std::find(targets.begin(), targets.end(), where) == targets.end()) targets.push_back(where);
+  }
+  std::vector<std::map<StateId, std::size_t>> dist;
+  for (StateId t : targets) dist.push_back(t == c ? dist_c : distances_to(g, ec, states, t));
+
+  Choice ch;
+  std::deque<StateId> work{c};
+  std::set<StateId> listed{c};
+  while (!work.empty()) {
+    poll_stop();
+    const StateId s = work.front();
+    work.pop_front();
+    std::vector<std::size_t> acts = required.count(s) ? required[s] : std::vector<std::size_t>{};
+    for (std::size_t j = 0; j < targets.size(); ++j) {
+      if (targets[j] == s) continue;
+      // Among the actions with an outcome one step closer, the one whose
+      // worst outcome is closest keeps the listing small.
+      std::optional<std::pair<std::size_t, std::uint64_t>> best;
+      const std::size_t here = at(dist[j], s);
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        if (!ec.action_kept[a]) continue;
+        std::size_t lo = kFar, hi = 0;
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+          lo = std::min(lo, at(dist[j], g.targets[t]));
+          hi = std::max(hi, at(dist[j], g.targets[t]));
+        }
+        if (lo + 1 != here) continue;
+        const std::pair<std::size_t, std::uint64_t> key{hi, a};
+        if (!best || key < *best) best = key;
+      }
+      assert(best);
+      const std::size_t idx = best->second - g.first_action(s);
+      if (std::find(acts.begin(), acts.end(), idx) == acts.end()) acts.push_back(idx);
+    }
+    for (std::size_t idx : acts) {
+      const auto a = g.first_action(s) + idx;
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+        if (listed.insert(g.targets[t]).second) work.push_back(g.targets[t]);
+      }
+    }
+    std::sort(acts.begin(), acts.end());
+    ch[s] = std::move(acts);
+  }
+  return ch;
+}
+
+/// Transitions of the listing: source, target, |a|^2 of the map onto the target.
+using ScaledEdges = std::vector<std::tuple<StateId, StateId, Rational>>;
+
+/// The listed states and the strategy of `ch` into `c` (listed ids `id`),
+/// every action with its whole distribution and the maps onto the listed
+/// successors; every transition into `edges`.  Returns the number of actions.
+std::size_t list_choice(const Explorer& ex, const Choice& ch, const std::map<StateId, std::size_t>& id,
+                        Certificate& c, ScaledEdges& edges) {
+  std::size_t actions = 0;
+  for (const auto& [s, acts] : ch) {
+    poll_stop();
+    c.states.push_back({id.at(s), ex.state(s)});
+    StrategyEntry& entry = c.strategy.emplace_back();
+    entry.state = id.at(s);
+    const std::vector<ExpandedAction> listed = ex.expand_stored(s);
+    for (std::size_t j : acts) {
+      const ExpandedAction& ea = listed[j];
+      if (const auto* lc = std::get_if<LookCompute>(&ea.action.step)) {
+        ComputeAction ca{*lc, {}};
+        for (std::size_t t = 0; t < ea.action.outcomes.size(); ++t) {
+          const GeneratedOutcome& o = ea.action.outcomes[t];
+          ca.outcomes.push_back({{o.probability, o.destination, count_to_json(o.coins)}, {id.at(*ea.targets[t]), ea.maps[t]}});
+          edges.emplace_back(s, *ea.targets[t], ea.maps[t].scale2());
+        }
+        entry.actions.push_back(std::move(ca));
+      } else {
+        entry.actions.push_back(MoveAction{std::get<MoveStep>(ea.action.step), {id.at(*ea.targets[0]), ea.maps[0]}});
+        edges.emplace_back(s, *ea.targets[0], ea.maps[0].scale2());
+      }
+      ++actions;
+    }
+  }
+  return actions;
+}
+
+/// Sets w.loop_scale2 and w.scale_consistent: squared scale potentials
+/// relative to state `root` are propagated along `edges`; an inconsistent
+/// edge is a loop that shrinks or grows, whose factor is reported.
+void measure_loop_scale(const ScaledEdges& edges, StateId root, Witness& w) {
+  std::map<StateId, Rational> sigma{{root, Rational(1)}};
+  for (bool grew = true; grew;) {
+    grew = false;
+    poll_stop();
+    for (const auto& [s, t, k] : edges) {
+      if (sigma.count(s) && !sigma.count(t)) { sigma[t] = sigma[s] * k; grew = true; }
+    }
+  }
+  for (const auto& [s, t, k] : edges) {
+    if (sigma.at(s) * k != sigma.at(t)) {
+      w.scale_consistent = false;
+      w.loop_scale2 = sigma.at(s) * k / sigma.at(t);
+      break;
+    }
+  }
+}
+
+/// The chosen actions of good component `component`: a minimised listing
+/// when it is closed and strongly connected (w.minimised), else every kept
+/// action of the component.
+Choice choose(const GameGraph& g, const EndComponents& ec, std::size_t component, Witness& w) {
+  const std::vector<StateId>& states = ec.components[component];
+  Choice ch = minimise(g, ec, states);
+  w.minimised = strongly_connected(g, ch);
+  if (w.minimised) return ch;
+  // Fall back to the whole maximal end component: closed and strongly
+  // connected by construction.
+  ch.clear();
+  for (StateId s : states) {
+    poll_stop();
+    for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+      if (ec.action_kept[a]) ch[s].push_back(a - g.first_action(s));
+    }
+  }
+  return ch;
+}
+
+}  // namespace
+
+Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t component, const Configuration& start,
+                     const Model& model, const Algorithm& algorithm, const Json& stats) {
+  const GameGraph& g = ex.graph();
+  Witness w;
+  const Choice ch = choose(g, ec, component, w);
+
+  // Listed ids: 0.. in increasing explorer id.
+  std::map<StateId, std::size_t> id;
+  for (const auto& [s, _] : ch) id.emplace(s, id.size());
+
+  Certificate c;
+  c.model = model;
+  c.robots = static_cast<int>(start.size());
+  c.algorithm = algorithm.spec();
+  c.initial = start;
+  ScaledEdges edges;
+  w.actions = list_choice(ex, ch, id, c, edges);
+  w.states = ch.size();
+  measure_loop_scale(edges, ch.begin()->first, w);
+
+  // Shortest prefix: breadth-first over every explored action from state 0,
+  // replayed on the concrete start (concrete_path() spells its steps as the
+  // format does; they are read back into the certificate).
+  const StateId hit = *nearest_state(g, [&](StateId s) { return ch.count(s) > 0; });
+  const ConcretePath cp = concrete_path(ex, model, start, hit);
+  for (std::size_t i = 0; i < cp.steps.size(); ++i) {
+    c.prefix.push_back(prefix_step_from_json(cp.steps[i], c.robots, "prefix[" + std::to_string(i) + "]"));
+  }
+  w.prefix_steps = c.prefix.size();
+  c.entry = {id.at(hit), cp.map};
+
+  c.stats = stats;
+  c.stats["listed_states"] = w.states;
+  c.stats["listed_actions"] = w.actions;
+  c.stats["minimised"] = w.minimised;
+  c.stats["loop_scale_squared"] = to_json(w.loop_scale2);
+  w.document = certificate_to_json(c);
+  return w;
+}
+
+}  // namespace ascat

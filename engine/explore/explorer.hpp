@@ -1,0 +1,174 @@
+#pragma once
+/// \file explorer.hpp
+/// The builder of the game graph: breadth-first exploration of the canonical
+/// states reachable from a start configuration, under limits that never
+/// crash the search but mark what they left unexplored.
+
+#include "engine/analysis/game_graph.hpp"
+#include "engine/explore/next_state_generator.hpp"
+#include "engine/explore/state_store.hpp"
+#include "engine/io/monitor.hpp"
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace ascat {
+
+class CheckpointWriter;
+class CheckpointReader;
+
+struct ExplorationLimits {
+  std::size_t max_states = 2'000'000;
+  std::size_t max_depth = std::numeric_limits<std::size_t>::max();
+  std::size_t max_coord_bits = 128;  ///< successors with larger canonical coordinates are dropped
+  /// Seconds; 0 = none.  Used only when ProgressOptions::monitor is not given.
+  double time_limit = 0;
+  /// Resident MiB of the process; 0 = default_memory_limit().  Used only
+  /// when ProgressOptions::monitor is not given.
+  std::size_t memory_limit_mb = 0;
+};
+
+struct ProgressOptions {
+  bool show = true;                              ///< a line on stderr about once a second
+  const std::atomic<bool>* interrupt = nullptr;  ///< set by a SIGINT handler (without `monitor`)
+  /// The deadline, interrupt flag and memory limit to honour, shared by
+  /// several searches and the analyses after them; without it the explorer
+  /// makes its own from ExplorationLimits and `interrupt`.
+  Monitor* monitor = nullptr;
+};
+
+/// What the explorer measured.
+struct ExplorationStats {
+  std::size_t states = 0;
+  std::size_t expanded = 0;
+  std::size_t actions = 0;
+  std::size_t transitions = 0;       ///< (action, outcome) pairs
+  std::size_t dropped = 0;           ///< successors dropped by a limit
+  std::size_t truncated_actions = 0; ///< computes whose distribution was cut by --max-outcomes
+  std::size_t max_depth_reached = 0;
+  double seconds = 0;                ///< this search's, over all the runs that resumed it
+  std::size_t peak_rss_bytes = 0;    ///< of the process when the search ended
+  std::size_t store_bytes = 0;
+  StopReason stop = StopReason::complete;
+  std::size_t unexplored() const { return (states - expanded) + dropped; }
+  bool complete() const { return unexplored() == 0 && truncated_actions == 0; }
+};
+
+class Explorer {
+public:
+  Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {},
+           ArithmeticPath path = ArithmeticPath::integer_first)
+      : generator_(g, q, l.max_coord_bits, path), limits_(l), progress_(p) {}
+
+  using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
+  using Probe = std::function<bool(const GameGraph&)>;
+
+  /// Explores from `start`.  `goal(state, action)` (optional) stops the
+  /// search as soon as it holds for an expanded action (such a search uses
+  /// the exact path: the goal reads successor configurations).  The start's
+  /// canonical state has id 0.
+  /// `probe(graph)` (optional) is called after 1024, 2048, 4096, ...
+  /// expanded states (a geometric schedule keeps its total cost linear) with
+  /// the graph so far, unexpanded states padded with empty action ranges;
+  /// returning true stops the search (StopReason::goal).  An end component
+  /// of that partial graph is one of the whole game: its actions' outcomes
+  /// are all explored.
+  /// Limits (time, memory, Ctrl-C) are polled everywhere below, also inside
+  /// a state's expansion and the probe; a limit reached inside a state rolls
+  /// back what that state added, so the graph only ever holds wholly
+  /// expanded states.  std::bad_alloc is treated as the memory limit.
+  void explore(const Configuration& start, const Goal& goal = nullptr, const Probe& probe = nullptr);
+
+  /// Continues the exploration that restore() loaded, with the same `goal`
+  /// and `probe` as the run that saved it: the result is the one an
+  /// uninterrupted explore() gives (store, graph and statistics, apart from
+  /// seconds and memory).  Does nothing when the saved exploration had ended.
+  void resume(const Goal& goal = nullptr, const Probe& probe = nullptr);
+
+  /// Called between two states (never inside one) when the monitor says a
+  /// checkpoint is due; typically writes save() into a checkpoint.
+  void set_checkpoint_hook(std::function<void(const Explorer&)> hook) { checkpoint_hook_ = std::move(hook); }
+
+  /// Writes the exploration's whole state (store, graph, depths, cursor,
+  /// statistics): between two states, from the hook, or after explore().
+  /// Cost: O(size), sequential.
+  void save(CheckpointWriter& out) const;
+  /// Loads what save() wrote, for the same generator, quotient, limits and
+  /// `start`; throws InputError (naming --resume) when it is inconsistent.
+  void restore(CheckpointReader& in, const Configuration& start);
+  /// True when the exploration ran to its end (explore() returned without
+  /// a time, memory or interrupt stop).
+  bool finished() const { return finished_; }
+
+  /// The actions of the stored state `id`, exactly as the search listed them
+  /// (same order, same deduplication), with store lookups only.
+  std::vector<ExpandedAction> expand_stored(StateId id) const;
+
+  const GameGraph& graph() const { return graph_; }
+  const StateStore& store() const { return store_; }
+  const ExplorationStats& stats() const { return stats_; }
+  Configuration state(StateId id) const { return decode_configuration(store_.encoding(id), robots_); }
+  /// The map sending the start configuration onto state 0.
+  const Similarity& start_map() const { return start_map_; }
+
+  /// States whose successors the integer path computed, and successors
+  /// that needed the exact fallback (for reports and tests).
+  std::size_t integer_states() const { return work_.integer_states; }
+  std::size_t exact_fallbacks() const { return work_.exact_fallbacks; }
+
+private:
+  /// What a state adds, to be rolled back when a limit stops its expansion.
+  struct Mark {
+    std::size_t states, actions, targets, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
+    bool store_full;
+  };
+  void start_from(const Configuration& start);
+  void run(const Goal& goal, const Probe& probe);
+  /// The id of a successor's encoding, inserted at the next depth when new;
+  /// nothing when the store is full (Storm's state-to-id callback).
+  std::optional<StateId> id_of(const std::string& encoding);
+  /// Expands the state at the cursor and records its actions: the stop it
+  /// ends with (a limit, rolled back; the goal), nothing otherwise.
+  std::optional<StopReason> expand_next(const Goal& goal);
+  /// Runs the probe on the graph so far: the stop it ends with, if any.
+  std::optional<StopReason> run_probe(const Probe& probe);
+  /// Checkpoint, progress line and analysis reserve, between two states.
+  void between_states(double seconds_now);
+  Mark mark() const;
+  void rollback(const Mark& m);
+  void finish(StopReason stop);
+  void pad_graph();
+  /// Throws LimitReached(memory_limit) when growing `v` by `extra`
+  /// elements would reallocate past the memory limit.
+  template <class V>
+  void admit_growth(const V& v, std::size_t extra);
+  /// Memory the analysis of the graph will need (kept free by the monitor).
+  std::size_t analysis_reserve() const;
+  /// Appends one action with its targets to the graph and the statistics.
+  void record(const ActionRecord& a);
+
+  NextStateGenerator generator_;
+  ExplorationLimits limits_;
+  ProgressOptions progress_;
+  std::size_t robots_ = 0;
+  Workspace work_;  ///< the one worker's scratch
+  IntegerConfiguration decoded_;  ///< scratch of id_of()
+  StateStore store_;
+  GameGraph graph_;
+  ExplorationStats stats_;
+  Similarity start_map_;
+  // The breadth-first search between two states (what save() writes).
+  std::vector<std::uint32_t> depth_;  ///< per stored state
+  StateId cursor_ = 0;                ///< the next state to expand
+  bool store_full_ = false;           ///< a successor was dropped by --max-states
+  std::size_t next_probe_ = 1024;     ///< expanded states at the next probe
+  double seconds_before_ = 0;         ///< of the runs before a resume
+  bool finished_ = false;
+  Monitor* monitor_ = nullptr;        ///< while exploring
+  std::function<void(const Explorer&)> checkpoint_hook_;
+};
+
+}  // namespace ascat
