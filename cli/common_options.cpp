@@ -287,6 +287,24 @@ void check_ini(const std::string& text, const std::string& path) {
   }
 }
 
+/// Boost's message for a rejected option, safe to print on one line: it
+/// quotes the user's text ('...') in full, control characters included, so
+/// each quoted part is cut to an excerpt and the whole to a readable length.
+std::string boost_message(const po::error& e) {
+  const std::string m = e.what();
+  std::string out;
+  std::size_t begin = 0;
+  for (bool quoted = false;; quoted = !quoted) {
+    const std::size_t end = m.find('\'', begin);
+    const std::string_view part(m.data() + begin, (end == std::string::npos ? m.size() : end) - begin);
+    out += excerpt(part, quoted ? 40 : 200);
+    if (end == std::string::npos) break;
+    out += '\'';
+    begin = end + 1;
+  }
+  return excerpt(out, 400);
+}
+
 bool parse_command_impl(const std::string& command, const po::options_description& d,
                         const po::positional_options_description* positional,
                         const std::vector<std::string>& args, po::variables_map& vm) {
@@ -300,7 +318,7 @@ bool parse_command_impl(const std::string& command, const po::options_descriptio
     check_numbers(all, cmdline, "");
     po::store(cmdline, vm);
   } catch (const po::error& e) {
-    throw InputError(std::string(e.what()));
+    throw InputError(boost_message(e));
   }
   if (vm.count("config")) {
     const std::string path = vm["config"].as<std::string>();
@@ -316,13 +334,13 @@ bool parse_command_impl(const std::string& command, const po::options_descriptio
       check_numbers(all, file, where);
       po::store(file, vm);
     } catch (const po::error& e) {
-      throw InputError("--config file '" + path + "': " + e.what());
+      throw InputError("--config file '" + path + "': " + boost_message(e));
     }
   }
   try {
     po::notify(vm);
   } catch (const po::error& e) {
-    throw InputError(std::string(e.what()));
+    throw InputError(boost_message(e));
   }
   if (vm.count("help")) {
     std::cout << "usage: ascat " << command << " [options]" << operands(positional) << "\n" << all << "\n";

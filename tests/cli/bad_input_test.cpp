@@ -120,6 +120,21 @@ TEST_F(BadInput, HugeUnsignedOptionsAreRejected) {
 // ---------------------------------------------------------------------------
 // Silently accepted input.
 
+TEST_F(BadInput, BoostMessagesQuoteTheInputReadably) {
+  // Boost.Program_options quotes the rejected text in full: a control
+  // character of a --config value (found by fuzz_config) and a 5 000-byte
+  // option name must reach stderr as one short printable line.
+  spill(in("del.ini"), std::string("robots=99999999min-move\x7f" "2000\n"));
+  const std::string long_option = "--" + std::string(5000, 'a');
+  for (const std::string& cmd : {"search --config " + in("del.ini"), "search " + long_option}) {
+    expect_bad(cmd, cmd.size() < 1000 ? "for option 'robots' is invalid" : "unrecognised option '--aaaa");
+    const RunResult r = run(cmd);
+    EXPECT_LT(r.err.size(), 600u) << r.err;
+    EXPECT_EQ(std::count_if(r.err.begin(), r.err.end(), [](char c) { return c == '\x7f' || (c > 0 && c < 0x20 && c != '\n'); }), 0)
+        << r.err;
+  }
+}
+
 TEST_F(BadInput, StrayOperandsAreRejected) {
   expect_bad(search("--robots 3 junk"), "unexpected argument 'junk' (ascat search takes no operands");
   expect_bad(simulate("junk"), "unexpected argument 'junk' (ascat simulate takes no operands");
