@@ -287,11 +287,36 @@ void check_ini(const std::string& text, const std::string& path) {
   }
 }
 
+/// The placeholders' values of a Boost message (a protected member, read
+/// through a pointer to member named in a derived class).
+struct BoostSubstitutions : po::error_with_option_name {
+  static const std::map<std::string, std::string>& of(const po::error_with_option_name& e) {
+    return e.*(&BoostSubstitutions::m_substitutions);
+  }
+};
+
+/// Boost's text for `e`.  Boost fills its message template by replacing
+/// each placeholder (%value%, %option%, ...) until none is left, so a value
+/// that itself holds a placeholder (`--robots=1%value%`) would loop for
+/// ever: the message is built from a copy whose values have each '%'
+/// replaced by '?'.
+std::string boost_text(const po::error& e) {
+  const auto* named = dynamic_cast<const po::error_with_option_name*>(&e);
+  if (!named) return e.what();
+  po::error_with_option_name copy(*named);
+  for (const auto& [key, value] : BoostSubstitutions::of(*named)) {
+    std::string v = value;
+    std::replace(v.begin(), v.end(), '%', '?');
+    copy.set_substitute(key, v);
+  }
+  return copy.what();
+}
+
 /// Boost's message for a rejected option, safe to print on one line: it
 /// quotes the user's text ('...') in full, control characters included, so
 /// each quoted part is cut to an excerpt and the whole to a readable length.
 std::string boost_message(const po::error& e) {
-  const std::string m = e.what();
+  const std::string m = boost_text(e);
   std::string out;
   std::size_t begin = 0;
   for (bool quoted = false;; quoted = !quoted) {

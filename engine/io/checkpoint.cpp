@@ -1,5 +1,6 @@
 #include "engine/io/checkpoint.hpp"
 
+#include "engine/io/file_io.hpp"
 #include "geometry/errors.hpp"
 
 #include <dirent.h>
@@ -34,20 +35,6 @@ std::uint32_t get32(const char* p) {
   std::uint32_t v;
   std::memcpy(&v, p, 4);
   return v;
-}
-
-/// Writes all of `n` bytes (retrying short writes and EINTR).
-bool write_all(int fd, const char* p, std::size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
 }
 
 /// Reads up to `n` bytes; fewer only at the end of the file.
@@ -203,7 +190,7 @@ CheckpointWriter::~CheckpointWriter() {
 
 void CheckpointWriter::flush() {
   if (used_ == 0) return;
-  if (!write_all(fd_, buffer_.data(), used_)) {
+  if (write_fully(fd_, buffer_.data(), used_) != 0) {
     throw std::runtime_error("cannot write '" + temp_ + "': " + error_text());
   }
   used_ = 0;
@@ -218,7 +205,7 @@ void CheckpointWriter::raw(const void* data, std::size_t n) {
     flush();
     if (n >= buffer_.size()) {
       // Large blocks (the store's arena) go straight to the file.
-      if (!write_all(fd_, p, n)) throw std::runtime_error("cannot write '" + temp_ + "': " + error_text());
+      if (write_fully(fd_, p, n) != 0) throw std::runtime_error("cannot write '" + temp_ + "': " + error_text());
       return;
     }
   }

@@ -136,17 +136,7 @@ int create_temp(const std::string& target, const std::string& what, const std::s
 
 /// Writes all of `text` to `fd` and flushes it to disk; returns 0 or errno.
 int write_all(int fd, const std::string& text) {
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return errno;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
+  if (const int err = write_fully(fd, text.data(), text.size())) return err;
   // Without fsync a crash after the rename could leave an empty target on
   // some file systems: the rename would be durable before the data.
   if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) return errno;
@@ -202,6 +192,19 @@ void sync_directory(const std::string& target) {
 
 detail::TempNameSource detail::set_temp_name_source(TempNameSource source) {
   return g_temp_name_source.exchange(source);
+}
+
+int write_fully(int fd, const char* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return 0;
 }
 
 std::string read_input_file(const std::string& path, const std::string& what) {

@@ -25,6 +25,10 @@ namespace ascat {
 /// read: <reason>".
 std::string read_input_file(const std::string& path, const std::string& what);
 
+/// Writes all `n` bytes at `p` to the descriptor `fd`, retrying short writes
+/// and EINTR.  Returns 0, or the errno of the write that failed.
+int write_fully(int fd, const char* p, std::size_t n);
+
 /// Writes `text` to `path` atomically (unique temporary file in the same
 /// directory, fsync, rename), so that a failure never leaves a partial or
 /// a temporary file.  `what` names the file in messages: "cannot write

@@ -135,6 +135,16 @@ TEST_F(BadInput, BoostMessagesQuoteTheInputReadably) {
   }
 }
 
+TEST_F(BadInput, BoostPlaceholdersInTheInputDoNotHang) {
+  // Boost fills its message by replacing placeholders until none is left:
+  // a value or a name holding one looped for ever (found by fuzz_config).
+  expect_bad("search --robots=1%value%", "for option '--robots' is invalid");
+  spill(in("value.ini"), "robots=9%value%\n");
+  expect_bad("search --config " + in("value.ini"), "the argument ('9?value?') for option 'robots' is invalid");
+  expect_bad("search --x%canonical_option%", "unrecognised option '--x?canonical_option?'");
+  expect_bad("search --x%original_token%", "unrecognised option '--x?original_token?'");
+}
+
 TEST_F(BadInput, StrayOperandsAreRejected) {
   expect_bad(search("--robots 3 junk"), "unexpected argument 'junk' (ascat search takes no operands");
   expect_bad(simulate("junk"), "unexpected argument 'junk' (ascat simulate takes no operands");
