@@ -20,6 +20,7 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
       {"simulate", {ascat::cli::run_simulate, "run an algorithm under a simulation scheduler"}},
       {"search", {ascat::cli::run_search, "explore the game between scheduler and coins; find counterexamples"}},
       {"verify", {ascat::cli::run_verify, "re-check a certificate (ascat-witness/1) from scratch"}},
+      {"reproduce", {ascat::cli::run_reproduce, "reproduce the paper's Table 1, its theorems' schedulers and complexity results"}},
       // COMMAND TABLE
   };
   return c;

@@ -2,7 +2,8 @@
 # checkpoints, start configurations, the monitor) → simulate; io → analysis
 # (the immutable game graph and its end components) → explore (store,
 # successor generators, builder) → certificate (writer, reader, checker) →
-# search (questions, the fewest-robots strategy).  The questions are those of
+# search (questions, the fewest-robots strategy); io → reproduce (the plan and
+# the report of `ascat reproduce`, which runs `ascat` commands).  The questions are those of
 # search/questions.def.
 include(registered_names)
 ascat_registered_names(question_names search/questions.def ASCAT_QUESTION)
@@ -19,5 +20,7 @@ add_library(ascat_engine
   certificate/certificate.cpp certificate/certificate_check.cpp certificate/witness_writer.cpp
   certificate/concrete_path.cpp
   search/question.cpp search/question_registry.cpp search/search.cpp search/robot_subsets.cpp
-  ${question_sources})
+  ${question_sources}
+  reproduce/table1.cpp reproduce/candidate_families.cpp reproduce/reproduction_plan.cpp
+  reproduce/reproduction_report.cpp reproduce/least_squares_fit.cpp)
 target_link_libraries(ascat_engine PUBLIC ascat_schedulers nlohmann_json::nlohmann_json Threads::Threads)

@@ -156,20 +156,7 @@ void remove_stale_temporaries(const std::string& dir) {
 }
 
 void prepare_checkpoint_dir(const std::string& dir, const std::string& option) {
-  if (dir.empty()) throw InputError(option + " needs a directory");
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0) {
-    if (errno != ENOENT || ::mkdir(dir.c_str(), 0755) != 0) {
-      throw InputError(option + " '" + dir + "': cannot create the directory: " + error_text());
-    }
-  } else if (!S_ISDIR(st.st_mode)) {
-    throw InputError(option + " '" + dir + "': is not a directory");
-  }
-  std::string probe = dir + "/.search.ckpt.XXXXXX";
-  const int fd = ::mkstemp(probe.data());
-  if (fd < 0) throw InputError(option + " '" + dir + "': cannot write in the directory: " + error_text());
-  ::close(fd);
-  ::unlink(probe.c_str());
+  prepare_output_directory(dir, option);
 }
 
 // --- Writer

@@ -13,6 +13,7 @@
 #include <climits>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <mutex>
 #include <random>
@@ -333,6 +334,25 @@ void OutputFiles::commit() {
     }
   }
   for (const auto& t : temps) sync_directory(t.first->target);
+}
+
+void prepare_output_directory(const std::string& dir, const std::string& option) {
+  if (dir.empty()) throw InputError(option + " needs a directory");
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0) {
+    if (errno != ENOENT || ::mkdir(dir.c_str(), 0755) != 0) {
+      throw InputError(option + " '" + dir + "': cannot create the directory: " + std::strerror(errno));
+    }
+  } else if (!S_ISDIR(st.st_mode)) {
+    throw InputError(option + " '" + dir + "': is not a directory");
+  }
+  // Writing a file is the only sure test: access() ignores read-only mounts
+  // and answers for the real, not the effective, user.
+  std::string probe = dir + "/.ascat-probe.XXXXXX";
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) throw InputError(option + " '" + dir + "': cannot write in the directory: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace ascat

@@ -37,6 +37,13 @@ int write_fully(int fd, const char* p, std::size_t n);
 void write_file_atomically(const std::string& path, const std::string& text,
                            const std::string& what = "file");
 
+/// Makes `dir` ready for a command's outputs: creates it when missing (one
+/// level, mode 0755) and checks that a file can be written in it.  Throws
+/// InputError naming `option`: "--out 'x': is not a directory", "...:
+/// cannot create the directory: <reason>", "...: cannot write in the
+/// directory: <reason>", "--out needs a directory" for an empty path.
+void prepare_output_directory(const std::string& dir, const std::string& option);
+
 /// The output files of one run, each named by the option that asked for it.
 ///
 /// Usage: add() every output at the start of the run, check() before any
