@@ -41,6 +41,7 @@ ascat_test(algorithms/alg3_test.cpp)
 ascat_test(algorithms/dp09_test.cpp)
 ascat_test(algorithms/cdpim10_test.cpp)
 ascat_test(algorithms/bt17_test.cpp)
+ascat_test(algorithms/nearest_test.cpp)
 ascat_test(algorithms/registry_test.cpp)
 
 ascat_test(schedulers/scheduler_test.cpp)
