@@ -3,6 +3,8 @@
 
 #include "algorithms/algorithm.hpp"
 #include "geometry/errors.hpp"
+#include "geometry/similarity.hpp"
+#include "model/view.hpp"
 
 #include <gtest/gtest.h>
 #include "tests/support/exact_values.hpp"
@@ -60,6 +62,29 @@ TEST(Table, WithAndWithoutTheWeakBit) {
   Model none;
   none.multiplicity = Multiplicity::none;
   EXPECT_NO_THROW(check_model(*a, none));
+}
+
+// The blind families through the views the engine builds: on the line and
+// in the plane, with weak local multiplicity and without, a robot alone
+// (robot 0) stays only when the model gives it the bit, and a robot of a
+// stack (robots 1 and 2) always draws.  Vision, more than table needs, is
+// ignored.
+TEST(Table, BlindFamiliesInEveryModel) {
+  const auto a = table("1/2:1,0;1/2:-1,0");
+  const Configuration c = {{pt(0, 0), pt(0, 0)}, {pt(3, 0), pt(3, 0)}, {pt(3, 0), pt(3, 0)}};
+  for (int dimension : {1, 2}) {
+    for (Multiplicity multiplicity : {Multiplicity::weak_local, Multiplicity::none}) {
+      for (Vision vision : {Vision::blind, Vision::locations}) {
+        const Model m{dimension, vision, multiplicity, Moves::rigid, Rational(0)};
+        SCOPED_TRACE(describe(m));
+        ASSERT_NO_THROW(check_model(*a, m));
+        const Distribution alone = a->distribution(view_of(c, m, 0, Frame::identity()));
+        EXPECT_EQ(alone.outcomes.size(), multiplicity == Multiplicity::weak_local ? 1u : 2u);
+        if (multiplicity == Multiplicity::weak_local) EXPECT_EQ(alone.outcomes[0].destination, Point{});
+        for (int k : {1, 2}) EXPECT_EQ(a->distribution(view_of(c, m, k, Frame::identity())).outcomes.size(), 2u);
+      }
+    }
+  }
 }
 
 TEST(Table, MergesEqualDestinations) {
