@@ -228,7 +228,7 @@ TEST(Cli, StartFile) {
 TEST(Cli, AlgorithmsCatalogue) {
   const Result r = ascat("algorithms");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* name : {"alg1", "alg2", "alg3", "dp09", "cdpim10", "bt17", "table"}) {
+  for (const char* name : {"alg1", "alg2", "alg3", "dp09", "cdpim10", "bt17", "table", "nearest"}) {
     const std::regex row(std::string("(^|\n)") + name + " ");
     EXPECT_TRUE(std::regex_search(r.out, row)) << name << "\n" << r.out;
   }
