@@ -126,7 +126,11 @@ private:
 
 }  // namespace
 
-const char* scheduler_names() { return "fsync, ssync, async-random, round-robin"; }
+const char* scheduler_names() {
+  return "fsync, ssync, async-random, round-robin";
+}
+
+std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
 
 std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const SchedulerOptions& o) {
   if (name == "fsync") return std::make_unique<Synchronous>(true, o);

@@ -48,7 +48,9 @@ RunResult simulate(const Configuration& start, const Model& model, const Algorit
   RoundCounter rounds(c.size());
   // The algorithm's distributions and the resampling below poll it too.
   const StopScope scope(options.monitor != nullptr ? options.monitor : current_stop_signal());
-  while (!is_apart(c) && res.steps < options.max_steps) {
+  const bool stop_at_apart = scheduler.stops_at_apart();
+  bool collision = has_collision(c);
+  while (!(stop_at_apart && is_apart(c)) && res.steps < options.max_steps) {
     if (options.monitor != nullptr) {
       // A step is applied whole or not at all: the limit is looked at
       // before it, and one reached inside it leaves `c` as it was.
@@ -69,8 +71,15 @@ RunResult simulate(const Configuration& start, const Model& model, const Algorit
         if (const auto e = check_look_compute(c, model, *lc)) throw IllegalStep("scheduler " + scheduler.name() + ": " + *e);
         const View v = view_of(c, model, lc->robot, lc->frame);
         alts = algorithm.alternatives(v, options.expansion);
-        pick = scheduler.choose_alternative(alts.size(), rng);
+        const std::size_t own = alts.size();
+        if (const std::vector<Point> points = scheduler.suggested_points(c, model, *lc); !points.empty()) {
+          for (Distribution& d : algorithm.suggested_alternatives(v, points)) alts.push_back(std::move(d));
+        }
+        pick = scheduler.choose_alternative(alts, rng);
+        if (pick >= alts.size()) throw IllegalStep("scheduler " + scheduler.name() + ": no such alternative");
         auto again = [&](std::size_t k) {
+          // Suggested alternatives are finite: never enumerated again.
+          if (pick >= own) return alts[pick];
           Expansion e = options.expansion;
           e.max_outcomes = k;
           return algorithm.alternatives(v, e)[pick];
@@ -110,9 +119,15 @@ RunResult simulate(const Configuration& start, const Model& model, const Algorit
       }
     }
     ++res.steps;
+    const bool now = has_collision(c);
+    res.collision_steps += now;
+    res.collisions_entered += now && !collision;
+    collision = now;
+    scheduler.observe(step, std::holds_alternative<LookCompute>(step) ? &o : nullptr, c);
     if (trace) trace(rec);
   }
   res.scattered = is_apart(c);
+  res.figures = scheduler.figures();
   res.rounds = rounds.rounds();
   res.final_configuration = std::move(c);
   return res;

@@ -27,12 +27,18 @@ struct SimulationOptions {
 
 struct RunResult {
   std::uint64_t seed = 0;
-  bool scattered = false;     ///< APART reached (a safe zone for the paper's algorithms)
+  /// The final configuration is APART: the run reached APART (a safe zone
+  /// for the paper's algorithms) or, under a scheduler that does not stop
+  /// there (Scheduler::stops_at_apart()), ended in APART.
+  bool scattered = false;
   std::size_t steps = 0;      ///< atomic steps taken
   std::size_t computes = 0;   ///< Look-Compute steps
   std::size_t rounds = 0;     ///< complete rounds (paper, Section 6)
   Rational coins{0};          ///< sum of the outcomes' expected coin counts
   bool exact = true;          ///< false when an inexact (simulation-only) distribution was drawn
+  std::size_t collision_steps = 0;     ///< steps after which two robots share a location
+  std::size_t collisions_entered = 0;  ///< steps from no shared location to a shared one
+  Scheduler::Figures figures;          ///< the scheduler's figures at the end of the run
   Configuration final_configuration;
   /// Set when the monitor stopped the run (time-limit, memory-limit,
   /// interrupted): the figures are those of the steps completed before it.
@@ -43,8 +49,12 @@ struct RunResult {
 /// frame and the chosen outcome (compute), or the stop (move).
 using TraceSink = std::function<void(const Json&)>;
 
-/// Runs from `start`.  Every step the scheduler proposes is checked against
+/// Runs from `start` until APART (when the scheduler stops there) or
+/// `options.max_steps`.  Every step the scheduler proposes is checked against
 /// the model rules; an illegal one throws IllegalStep (a scheduler bug).
+/// The scheduler's suggested points become alternatives of the compute
+/// (Algorithm::suggested_alternatives()), and it sees every applied step
+/// (Scheduler::observe()).
 /// A limit of `options.monitor` ends the run early (RunResult::stopped).
 /// Precondition: check_model(algorithm, model) passed.  Cost: O(steps * n log n)
 /// plus the algorithm's own cost per compute.

@@ -40,7 +40,7 @@ std::string describe_step(const Step& s) {
 std::vector<std::string> play(const std::string& name, FrameFamily frames, const Model& m, std::uint64_t seed,
                               int steps, int* computes = nullptr, int* interrupts = nullptr) {
   const auto a = make_algorithm({"alg1", {{"u", m.dimension == 1 ? "periodic:1,0;-1,0;1/3,0" : "alternating"}}, 0});
-  auto sched = make_scheduler(name, SchedulerOptions{frames});
+  auto sched = make_scheduler(name, SchedulerOptions{frames, nullptr, {}});
   Rng rng(seed);
   Configuration c(4, Robot{pt(0, 0), pt(0, 0)});
   std::vector<std::string> log;
@@ -110,7 +110,7 @@ TEST(Scheduler, DeterministicForASeed) {
 TEST(Scheduler, FsyncRoundShape) {
   // FSYNC from 3 idle robots: the three compute in label order, then every
   // moving robot moves to its destination.
-  auto s = make_scheduler("fsync", SchedulerOptions{FrameFamily::identity});
+  auto s = make_scheduler("fsync", SchedulerOptions{FrameFamily::identity, nullptr, {}});
   Rng rng(1);
   const Model m;
   Configuration c(3, Robot{pt(0, 0), pt(0, 0)});
@@ -132,7 +132,7 @@ TEST(Scheduler, FsyncRoundShape) {
 }
 
 TEST(Scheduler, RoundRobinTurns) {
-  auto s = make_scheduler("round-robin", SchedulerOptions{FrameFamily::identity});
+  auto s = make_scheduler("round-robin", SchedulerOptions{FrameFamily::identity, nullptr, {}});
   Rng rng(1);
   const Model m;
   Configuration c(3, Robot{pt(0, 0), pt(0, 0)});

@@ -94,7 +94,7 @@ TEST(Simulator, TraceRecordsDescribeTheSteps) {
   const auto a = make_algorithm({"alg1", {{"u", "alternating"}}, 0});
   const Model m;
   Rng rng(5);
-  auto s = make_scheduler("round-robin", SchedulerOptions{FrameFamily::identity});
+  auto s = make_scheduler("round-robin", SchedulerOptions{FrameFamily::identity, nullptr, {}});
   std::vector<Json> rec;
   const RunResult r =
       simulate({idle(0, 0), idle(0, 0)}, m, *a, *s, rng, {}, [&](const Json& j) { rec.push_back(j); });
@@ -135,7 +135,7 @@ TEST(Simulator, MaxStepsAndRoundsOfComputeOnlyCycles) {
   const auto stay = make_algorithm({"table", {{"outcomes", "1:0,0"}}, 0});
   for (int n : {2, 3}) {
     Rng rng(1);
-    auto s = make_scheduler("round-robin", SchedulerOptions{FrameFamily::identity});
+    auto s = make_scheduler("round-robin", SchedulerOptions{FrameFamily::identity, nullptr, {}});
     SimulationOptions o;
     o.max_steps = 10;
     const RunResult r = simulate(Configuration(static_cast<std::size_t>(n), idle(0, 0)), Model{}, *stay, *s, rng, o);
@@ -196,6 +196,39 @@ TEST(Simulator, ACycleStartedBeforeARoundDoesNotCountForTheNext) {
     EXPECT_FALSE(r.scattered);
     EXPECT_EQ(r.rounds, max_steps == 14u ? 2u : 1u) << "after " << max_steps << " steps";
   }
+}
+
+/// A scripted scheduler that does not stop at APART and records what it
+/// observes.
+class PastApart : public Scripted {
+public:
+  using Scripted::Scripted;
+  bool stops_at_apart() const override { return false; }
+  void observe(const Step&, const Outcome* drawn, const Configuration& after) override {
+    seen.push_back(after);
+    draws += drawn != nullptr;
+  }
+  std::vector<Configuration> seen;
+  int draws = 0;
+};
+
+TEST(Simulator, ASchedulerMayRunPastApartAndCollisionsAreCounted) {
+  // Robots at 0 and 2 (APART): robot 0 computes (1,0) scaled by 2 and lands
+  // on robot 1 (a collision entered), computes again and leaves, comes back.
+  const auto a = make_algorithm({"table", {{"outcomes", "1:1,0"}}, 0});
+  PastApart s({lc(0, 2), mv(0, 2, 0), lc(0, 1), mv(0, 3, 0), lc(0, -1), mv(0, 2, 0)});
+  Rng rng(1);
+  SimulationOptions o;
+  o.max_steps = 6;
+  const RunResult r = simulate({idle(0, 0), idle(2, 0)}, kNoBit, *a, s, rng, o);
+  EXPECT_EQ(r.steps, 6u) << "APART at the start and after step 4 does not stop the run";
+  EXPECT_EQ(r.collision_steps, 3u);     // after steps 2, 3 and 6
+  EXPECT_EQ(r.collisions_entered, 2u);  // steps 2 and 6
+  EXPECT_FALSE(r.scattered);            // the final configuration is not APART
+  ASSERT_EQ(s.seen.size(), 6u);
+  EXPECT_EQ(s.draws, 3);
+  EXPECT_EQ(s.seen[1][0].l, pt(2, 0));
+  EXPECT_TRUE(r.figures.empty());
 }
 
 TEST(Simulator, IllegalSchedulerStepThrows) {
