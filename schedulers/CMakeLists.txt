@@ -2,5 +2,6 @@
 # explorer's scheduler may make (in one order, proposal_kinds.hpp).
 add_library(ascat_schedulers rng.cpp scheduler.cpp proposal_kinds.cpp proposals.cpp
             # The schedulers of the paper's adversaries (docs/simulation.md).
-            theorem_support.cpp)
+            theorem_support.cpp
+            aim_at_robot.cpp)
 target_link_libraries(ascat_schedulers PUBLIC ascat_algorithms)

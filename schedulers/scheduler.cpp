@@ -1,6 +1,7 @@
 #include "schedulers/scheduler.hpp"
 
 #include "geometry/errors.hpp"
+#include "schedulers/aim_at_robot.hpp"
 
 #include <vector>
 
@@ -127,7 +128,8 @@ private:
 }  // namespace
 
 const char* scheduler_names() {
-  return "fsync, ssync, async-random, round-robin";
+  return "fsync, ssync, async-random, round-robin"
+         ", aim-at-robot";
 }
 
 std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
@@ -137,6 +139,11 @@ std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const Schedul
   if (name == "ssync") return std::make_unique<Synchronous>(false, o);
   if (name == "async-random") return std::make_unique<AsyncRandom>(o);
   if (name == "round-robin") return std::make_unique<RoundRobin>(o);
+  // The theorem schedulers read the algorithm's distributions.
+  auto needs_algorithm = [&] {
+    if (o.algorithm == nullptr) throw InputError("--scheduler " + name + " needs the algorithm (a black box it reads)");
+  };
+  if (name == "aim-at-robot") return needs_algorithm(), make_aim_at_robot(o);
   throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 

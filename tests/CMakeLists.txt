@@ -46,6 +46,7 @@ ascat_test(algorithms/registry_test.cpp)
 ascat_test(schedulers/scheduler_test.cpp)
 ascat_test(schedulers/rng_test.cpp)
 ascat_test(schedulers/proposals_test.cpp)
+ascat_test(schedulers/aim_at_robot_test.cpp)
 
 ascat_test(engine/io/json_io_test.cpp)
 ascat_test(engine/io/start_test.cpp)
