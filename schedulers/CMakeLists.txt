@@ -3,5 +3,6 @@
 add_library(ascat_schedulers rng.cpp scheduler.cpp proposal_kinds.cpp proposals.cpp
             # The schedulers of the paper's adversaries (docs/simulation.md).
             theorem_support.cpp
-            aim_at_robot.cpp)
+            aim_at_robot.cpp
+            overshoot_routine.cpp)
 target_link_libraries(ascat_schedulers PUBLIC ascat_algorithms)

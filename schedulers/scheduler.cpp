@@ -2,6 +2,7 @@
 
 #include "geometry/errors.hpp"
 #include "schedulers/aim_at_robot.hpp"
+#include "schedulers/overshoot_routine.hpp"
 
 #include <vector>
 
@@ -129,7 +130,8 @@ private:
 
 const char* scheduler_names() {
   return "fsync, ssync, async-random, round-robin"
-         ", aim-at-robot";
+         ", aim-at-robot"
+         ", overshoot-routine";
 }
 
 std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
@@ -144,6 +146,7 @@ std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const Schedul
     if (o.algorithm == nullptr) throw InputError("--scheduler " + name + " needs the algorithm (a black box it reads)");
   };
   if (name == "aim-at-robot") return needs_algorithm(), make_aim_at_robot(o);
+  if (name == "overshoot-routine") return needs_algorithm(), make_overshoot_routine(o);
   throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 
