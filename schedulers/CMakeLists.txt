@@ -4,5 +4,6 @@ add_library(ascat_schedulers rng.cpp scheduler.cpp proposal_kinds.cpp proposals.
             # The schedulers of the paper's adversaries (docs/simulation.md).
             theorem_support.cpp
             aim_at_robot.cpp
-            overshoot_routine.cpp)
+            overshoot_routine.cpp
+            new_multiplicity_example.cpp)
 target_link_libraries(ascat_schedulers PUBLIC ascat_algorithms)

@@ -2,6 +2,7 @@
 
 #include "geometry/errors.hpp"
 #include "schedulers/aim_at_robot.hpp"
+#include "schedulers/new_multiplicity_example.hpp"
 #include "schedulers/overshoot_routine.hpp"
 
 #include <vector>
@@ -131,7 +132,8 @@ private:
 const char* scheduler_names() {
   return "fsync, ssync, async-random, round-robin"
          ", aim-at-robot"
-         ", overshoot-routine";
+         ", overshoot-routine"
+         ", new-multiplicity-example";
 }
 
 std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
@@ -147,6 +149,7 @@ std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const Schedul
   };
   if (name == "aim-at-robot") return needs_algorithm(), make_aim_at_robot(o);
   if (name == "overshoot-routine") return needs_algorithm(), make_overshoot_routine(o);
+  if (name == "new-multiplicity-example") return needs_algorithm(), make_new_multiplicity_example(o);
   throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 
