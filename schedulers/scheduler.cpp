@@ -2,6 +2,7 @@
 
 #include "geometry/errors.hpp"
 #include "schedulers/aim_at_robot.hpp"
+#include "schedulers/dissemination.hpp"
 #include "schedulers/new_multiplicity_example.hpp"
 #include "schedulers/overshoot_routine.hpp"
 
@@ -133,7 +134,8 @@ const char* scheduler_names() {
   return "fsync, ssync, async-random, round-robin"
          ", aim-at-robot"
          ", overshoot-routine"
-         ", new-multiplicity-example";
+         ", new-multiplicity-example"
+         ", dissemination";
 }
 
 std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
@@ -150,6 +152,7 @@ std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const Schedul
   if (name == "aim-at-robot") return needs_algorithm(), make_aim_at_robot(o);
   if (name == "overshoot-routine") return needs_algorithm(), make_overshoot_routine(o);
   if (name == "new-multiplicity-example") return needs_algorithm(), make_new_multiplicity_example(o);
+  if (name == "dissemination") return needs_algorithm(), make_dissemination(o);
   throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 
