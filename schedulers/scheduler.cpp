@@ -1,6 +1,10 @@
 #include "schedulers/scheduler.hpp"
 
 #include "geometry/errors.hpp"
+#include "schedulers/aim_at_robot.hpp"
+#include "schedulers/dissemination.hpp"
+#include "schedulers/new_multiplicity_example.hpp"
+#include "schedulers/overshoot_routine.hpp"
 
 #include <vector>
 
@@ -126,13 +130,29 @@ private:
 
 }  // namespace
 
-const char* scheduler_names() { return "fsync, ssync, async-random, round-robin"; }
+const char* scheduler_names() {
+  return "fsync, ssync, async-random, round-robin"
+         ", aim-at-robot"
+         ", overshoot-routine"
+         ", new-multiplicity-example"
+         ", dissemination";
+}
+
+std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
 
 std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const SchedulerOptions& o) {
   if (name == "fsync") return std::make_unique<Synchronous>(true, o);
   if (name == "ssync") return std::make_unique<Synchronous>(false, o);
   if (name == "async-random") return std::make_unique<AsyncRandom>(o);
   if (name == "round-robin") return std::make_unique<RoundRobin>(o);
+  // The theorem schedulers read the algorithm's distributions.
+  auto needs_algorithm = [&] {
+    if (o.algorithm == nullptr) throw InputError("--scheduler " + name + " needs the algorithm (a black box it reads)");
+  };
+  if (name == "aim-at-robot") return needs_algorithm(), make_aim_at_robot(o);
+  if (name == "overshoot-routine") return needs_algorithm(), make_overshoot_routine(o);
+  if (name == "new-multiplicity-example") return needs_algorithm(), make_new_multiplicity_example(o);
+  if (name == "dissemination") return needs_algorithm(), make_dissemination(o);
   throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 
