@@ -51,22 +51,30 @@ struct Slot {
 /// wrote, if it wrote one.
 Task task_for(Slot s, const std::string& out_dir) {
   return [s, out_dir](const std::function<void(ProcessRun&)>& run) {
-    ProcessRun r;
-    r.args = s.job->args;
-    run(r);
-    s.outcome->ran = r.ran;
-    s.outcome->status = r.status;
-    s.outcome->out = std::move(r.out);
-    s.outcome->err = std::move(r.err);
-    if (!r.ran || r.status != 0 || s.job->witness.empty()) return;
-    struct stat st {};
-    if (::stat((out_dir + "/" + s.job->witness).c_str(), &st) != 0) return;
-    ProcessRun v;
-    v.args = {"verify", s.job->witness};
-    run(v);
-    s.outcome->verified_run = v.ran;
-    s.outcome->verify_status = v.status;
-    s.outcome->verify_out = std::move(v.out);
+    for (std::size_t attempt = 0; attempt <= s.job->if_none.size(); ++attempt) {
+      const Job& job = attempt == 0 ? *s.job : s.job->if_none[attempt - 1];
+      // A certificate left by an earlier run in the same directory must not
+      // pass for this run's.
+      if (!job.witness.empty()) ::unlink((out_dir + "/" + job.witness).c_str());
+      ProcessRun r;
+      r.args = job.args;
+      run(r);
+      s.outcome->attempt = attempt;
+      s.outcome->ran = r.ran;
+      s.outcome->status = r.status;
+      s.outcome->out = std::move(r.out);
+      s.outcome->err = std::move(r.err);
+      if (!r.ran || r.status != 0 || job.witness.empty()) return;
+      struct stat st {};
+      if (::stat((out_dir + "/" + job.witness).c_str(), &st) != 0) continue;  // none found: the next attempt
+      ProcessRun v;
+      v.args = {"verify", job.witness};
+      run(v);
+      s.outcome->verified_run = v.ran;
+      s.outcome->verify_status = v.status;
+      s.outcome->verify_out = std::move(v.out);
+      return;
+    }
   };
 }
 
@@ -75,8 +83,9 @@ std::string log_text(const CellPlan& plan, const CellOutcomes& outcomes) {
   std::ostringstream log;
   for (std::size_t k = 0; k < plan.evidence.size(); ++k) {
     for (std::size_t i = 0; i < plan.evidence[k].jobs.size(); ++i) {
-      const Job& j = plan.evidence[k].jobs[i];
       const JobOutcome& o = outcomes[k][i];
+      const Job& j = attempted(plan.evidence[k].jobs[i], o);
+      if (o.attempt > 0) log << "(the earlier searches of this candidate found no counterexample)\n";
       log << "$ " << command_line(j.args) << "\n";
       if (!o.ran) {
         log << "(not run)\n\n";

@@ -169,7 +169,9 @@ public:
                                                                           : "candidate-" + std::to_string(++groups_) + "-";
     std::vector<Job> jobs;
     for (std::size_t i = 0; i < members.size(); ++i) {
-      jobs.push_back(search(prefix + std::to_string(i + 1) + "-" + std::to_string(robots), members[i], robots, start));
+      const std::string name = prefix + std::to_string(i + 1) + "-";
+      jobs.push_back(search(name + std::to_string(robots), members[i], robots, start));
+      if (robots == 2) jobs.back().if_none.push_back(search(name + "3", members[i], 3, start));
     }
     add(kind, title, std::move(jobs));
   }

@@ -48,6 +48,10 @@ struct Job {
   /// by `ascat verify` in the same run; empty when it writes none.
   std::string witness;
   std::string algorithm;          ///< the algorithm it runs, in words (describe_member())
+  /// Searches to run in turn when this one finds no counterexample, until
+  /// one does (more robots: a candidate that two robots cannot defeat may
+  /// fall to three, as in the first part of Theorem 9's proof).
+  std::vector<Job> if_none;
 };
 
 /// The kinds of evidence a cell gathers (`kind` in table1.json).

@@ -2,6 +2,7 @@
 
 #include "engine/reproduce/least_squares_fit.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <iomanip>
 #include <optional>
@@ -64,8 +65,10 @@ bool certificate_verified(const JobOutcome& o) {
   return o.verified_run && o.verify_status == 0 && o.verify_out.rfind("VALID", 0) == 0;
 }
 
-/// One search, as evidence or as a family member.
-Json search_object(const Job& job, const JobOutcome& o) {
+/// One search, as evidence or as a family member (the last of its
+/// attempts).
+Json search_object(const Job& planned, const JobOutcome& o) {
+  const Job& job = attempted(planned, o);
   const auto j = parsed(o.out);
   if (job_failed(o) || !j) return error_object(job, o);
   Json m;
@@ -120,12 +123,13 @@ Json simulation_object(const Job& job, const JobOutcome& o) {
 
 /// A theorem scheduler's run supports the impossibility when its figure is
 /// positive beyond chance: the 95 % interval of the unscattered fraction
-/// excludes 0, or every run re-created a shared location (the schedulers
-/// that play on after APART count those).
+/// excludes 0, or every run brought two robots together again after a
+/// scattered configuration (`met_again`, `meetings`: the figures of the
+/// schedulers that play on after APART).
 bool supports(const Json& m) {
   if (m.contains("ci95") && m["ci95"].is_array() && m["ci95"].size() == 2 && m["ci95"][0].get<double>() > 0) return true;
   if (m.contains("figures")) {
-    for (const char* name : {"collisions_entered", "meetings"}) {
+    for (const char* name : {"met_again", "meetings"}) {
       const Json& f = m["figures"];
       if (f.contains(name) && f[name].is_object() && f[name].value("min", 0.0) >= 1) return true;
     }
@@ -186,6 +190,11 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
+const Job& attempted(const Job& job, const JobOutcome& o) {
+  assert(o.attempt <= job.if_none.size());
+  return o.attempt == 0 ? job : job.if_none[o.attempt - 1];
+}
+
 bool job_failed(const JobOutcome& o) {
   if (!o.ran || o.status != 0) return true;
   if (o.verified_run && !certificate_verified(o)) return true;
@@ -206,7 +215,7 @@ Json cell_report(const CellPlan& plan, const CellOutcomes& outcomes) {
   Json files = Json::array();
   // The figures the verdict reads.
   std::size_t errors = 0, paper_certificates = 0, simulations = 0, simulations_scattered = 0;
-  std::size_t candidates = 0, defeated = 0, verified = 0, theorem_jobs = 0, theorem_support = 0;
+  std::size_t candidates = 0, defeated = 0, defeated_verified = 0, verified = 0, theorem_jobs = 0, theorem_support = 0;
   std::vector<std::string> undefeated;  // algorithms of family members without a certificate
   std::vector<std::string> supported;   // algorithms a theorem scheduler defeated
   for (std::size_t k = 0; k < plan.evidence.size(); ++k) {
@@ -257,6 +266,7 @@ Json cell_report(const CellPlan& plan, const CellOutcomes& outcomes) {
         if (e.kind == EvidenceKind::family) {
           candidates += g["candidates"].get<std::size_t>();
           defeated += g["defeated"].get<std::size_t>();
+          defeated_verified += g["verified"].get<std::size_t>();
           for (const Json& m : g["members"]) {
             if (!m.contains("certificate")) undefeated.push_back(m.value("algorithm", ""));
           }
@@ -300,7 +310,9 @@ Json cell_report(const CellPlan& plan, const CellOutcomes& outcomes) {
       for (const std::string& s : supported) by_scheduler = by_scheduler || s == a;
       if (!by_scheduler) ++left;
     }
-    if (errors == 0 && (verified > 0 || theorem_support > 0) && left == 0 && defeated == verified) tool = "KO";
+    if (errors == 0 && (verified > 0 || theorem_support > 0) && left == 0 && defeated == defeated_verified) {
+      tool = "KO";
+    }
     summary << defeated << "/" << candidates << " candidates defeated, " << verified << " certificate(s) verified; "
             << theorem_support << "/" << theorem_jobs << " theorem-scheduler runs support it";
   } else {
@@ -405,14 +417,20 @@ std::string table1_markdown(const Json& table) {
       }
     }
     if (!theorems.empty()) {
-      md << "\n| theorem scheduler | algorithm | H steps | runs not scattered after H | 95 % interval | supports |\n"
-         << "|---|---|---|---|---|---|\n";
+      md << "\n| theorem scheduler | algorithm | H steps | runs not scattered after H | 95 % interval | figures (mean per run) | supports |\n"
+         << "|---|---|---|---|---|---|---|\n";
       for (const Json* t : theorems) {
         md << "| " << (*t)["scheduler"].get<std::string>() << " | " << (*t)["algorithm"].get<std::string>() << " | "
            << (*t)["horizon"].get<std::size_t>() << " | " << (*t)["not_scattered"].get<std::size_t>() << "/"
            << (*t)["runs"].get<std::size_t>() << " | ";
         if (t->contains("ci95")) {
           md << "[" << fixed((*t)["ci95"][0].get<double>(), 3) << ", " << fixed((*t)["ci95"][1].get<double>(), 3) << "]";
+        }
+        md << " | ";
+        bool first = true;
+        for (const auto& [name, f] : (*t)["figures"].items()) {
+          md << (first ? "" : ", ") << name << " " << fixed(f.value("mean", 0.0), 2);
+          first = false;
         }
         md << " | " << ((*t)["supports"].get<bool>() ? "yes" : "no") << " |\n";
       }
@@ -423,7 +441,8 @@ std::string table1_markdown(const Json& table) {
   if (table.contains("complexity")) {
     const Json& x = table["complexity"];
     md << "## Complexity (Algorithm 1 and the dissemination lower bound)\n\n"
-       << "Simulated means (double); the paper's bounds are O(2^(2n^2)) rounds and O(2n 2^(n^2)) coins. "
+       << "Simulated means (double); the paper's bounds are O(2^(2n^2)) rounds and O(2n 2^(n^2)) coins, and "
+          "(4 pi^2/6)^n n^(2n) rounds for the inverse-square weights (whose draw has no coin count). "
           "Rows: complexity.csv.\n\n"
        << "| n | scheduler | weights | runs scattered | mean rounds | mean coins | 2^(2n^2) | 2n 2^(n^2) |\n"
        << "|---|---|---|---|---|---|---|---|\n";
@@ -435,7 +454,8 @@ std::string table1_markdown(const Json& table) {
       md << "| " << r["robots"].get<int>() << " | " << r["scheduler"].get<std::string>() << " | "
          << r["weights"].get<std::string>() << " | " << r["scattered"].get<std::size_t>() << "/"
          << r["runs"].get<std::size_t>() << " | " << fixed(r["mean_rounds"].get<double>(), 2) << " | "
-         << fixed(r["mean_coins"].get<double>(), 2) << " | " << r["bound_rounds"].get<std::string>() << " | "
+         << (r["weights"] == "inverse-square" ? std::string("n/a") : fixed(r["mean_coins"].get<double>(), 2)) << " | "
+         << r["bound_rounds"].get<std::string>() << " | "
          << r["bound_coins"].get<std::string>() << " |\n";
     }
     md << "\nWorst case over the scheduler's proposals (`ascat analyze`, exact probabilities; expected values in "
@@ -486,6 +506,8 @@ Json complexity_report(const ComplexityPlan& plan, const std::vector<JobOutcome>
     r["runs"] = j->value("runs", 0);
     r["scattered"] = j->value("scattered", 0);
     r["mean_rounds"] = j->value("mean_rounds", 0.0);
+    // The inverse-square variant's draw has no coin model (its weights
+    // are irrational): its coins are not reported.
     r["mean_coins"] = j->value("mean_coins", 0.0);
     // The paper's bounds, as doubles (2^72 for n = 6): O(2^(2n^2)) rounds
     // and O(2n 2^(n^2)) coins; the inverse-square variant's round bound is
@@ -500,7 +522,7 @@ Json complexity_report(const ComplexityPlan& plan, const std::vector<JobOutcome>
     r["command"] = command_line(job.args);
     cu << n << "," << r["scheduler"].get<std::string>() << "," << r["weights"].get<std::string>() << ","
        << r["runs"].get<std::size_t>() << "," << r["scattered"].get<std::size_t>() << ","
-       << fixed(r["mean_rounds"].get<double>(), 4) << "," << fixed(r["mean_coins"].get<double>(), 4) << ","
+       << fixed(r["mean_rounds"].get<double>(), 4) << "," << (inverse ? std::string("") : fixed(r["mean_coins"].get<double>(), 4)) << ","
        << r["bound_rounds"].get<std::string>() << "," << r["bound_coins"].get<std::string>() << ",\""
        << r["command"].get<std::string>() << "\"\n";
     x["upper"].push_back(r);

@@ -18,6 +18,9 @@ namespace ascat {
 /// What one job printed, as the command layer collected it.
 struct JobOutcome {
   bool ran = false;        ///< false: not run (the run was stopped first)
+  /// Which command the outputs are of: 0 the job itself, k its if_none[k-1]
+  /// (the last one run).
+  std::size_t attempt = 0;
   int status = 0;          ///< the exit status (128 + signal for a signal)
   std::string out, err;    ///< its standard output and error
   /// The `ascat verify` of the job's certificate, when the job wrote one.
@@ -34,6 +37,9 @@ using CellOutcomes = std::vector<std::vector<JobOutcome>>;
 /// Deterministic: it holds no time.  Precondition: `outcomes` has the
 /// shape of `plan.evidence`.  Cost: linear in the outputs.
 Json cell_report(const CellPlan& plan, const CellOutcomes& outcomes);
+
+/// The command that `o` holds the outputs of: `job` or one of its if_none.
+const Job& attempted(const Job& job, const JobOutcome& o);
 
 /// True when the job failed (a status other than 0, unreadable output, a
 /// certificate that did not verify): the report calls it an error.

@@ -32,10 +32,14 @@ TEST(ReproductionPlan, EveryCellGathersEvidenceAndNamesAreUnique) {
       std::set<std::string> names;
       std::size_t jobs = 0;
       for (const EvidencePlan& ev : c.evidence) {
-        for (const Job& j : ev.jobs) {
+        for (const Job& job : ev.jobs) {
           ++jobs;
-          EXPECT_TRUE(names.insert(j.name).second) << c.cell.id() << ": " << j.name;
-          if (!j.witness.empty()) EXPECT_EQ(j.witness, "cells/" + c.cell.id() + "/" + j.name + ".json");
+          std::vector<Job> attempts = {job};
+          attempts.insert(attempts.end(), job.if_none.begin(), job.if_none.end());
+          for (const Job& j : attempts) {
+            EXPECT_TRUE(names.insert(j.name).second) << c.cell.id() << ": " << j.name;
+            if (!j.witness.empty()) EXPECT_EQ(j.witness, "cells/" + c.cell.id() + "/" + j.name + ".json");
+          }
         }
       }
       EXPECT_GT(jobs, 0u) << c.cell.id();

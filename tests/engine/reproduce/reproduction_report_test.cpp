@@ -89,6 +89,22 @@ TEST(CellReport, AKoCellNeedsEveryCandidateDefeated) {
   EXPECT_EQ(one["evidence"][0]["defeated"], 1);
 }
 
+TEST(CellReport, AMemberIsReportedByItsLastAttempt) {
+  CellPlan p = plan_of(PaperEntry::ko, EvidenceKind::family, 1);
+  Job three = p.evidence[0].jobs[0];
+  three.name = "job-0-3";
+  three.witness = "cells/x/job-0-3.json";
+  three.args[4] = "3";
+  p.evidence[0].jobs[0].if_none.push_back(three);
+  JobOutcome o = search_output("counterexample");
+  o.attempt = 1;
+  const Json c = cell_report(p, {{o}});
+  EXPECT_EQ(c["tool"], "KO");
+  const Json& m = c["evidence"][0]["members"][0];
+  EXPECT_EQ(m["robots"], 3);
+  EXPECT_EQ(m["certificate"]["file"], "cells/x/job-0-3.json");
+}
+
 TEST(CellReport, ACertificateThatDoesNotVerifyIsAnError) {
   const CellPlan p = plan_of(PaperEntry::ko, EvidenceKind::family, 1);
   const Json c = cell_report(p, {{search_output("counterexample", false)}});
