@@ -182,7 +182,16 @@ TEST(Scheduler, Names) {
     EXPECT_EQ(make_scheduler(name, {})->name(), name);
   }
   EXPECT_THROW(make_scheduler("centralized", {}), InputError);
-  EXPECT_EQ(std::string(scheduler_names()), "fsync, ssync, async-random, round-robin");
+  EXPECT_EQ(std::string(scheduler_names()),
+            "fsync, ssync, async-random, round-robin, aim-at-robot, overshoot-routine, new-multiplicity-example, "
+            "dissemination");
+  const auto a = make_algorithm({"alg2", {}, 0});
+  for (const std::string name : {"aim-at-robot", "overshoot-routine", "new-multiplicity-example", "dissemination"}) {
+    EXPECT_THROW(make_scheduler(name, {}), InputError) << name << " without the algorithm it reads";
+    SchedulerOptions o;
+    o.algorithm = a.get();
+    EXPECT_EQ(make_scheduler(name, o)->name(), name);
+  }
 }
 
 }  // namespace
