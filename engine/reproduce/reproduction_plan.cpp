@@ -2,6 +2,7 @@
 
 #include "engine/reproduce/candidate_families.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace ascat {
@@ -149,8 +150,10 @@ public:
         std::vector<std::string> schedulers = {"fsync", "ssync", "async-random", "round-robin"};
         schedulers.insert(schedulers.end(), extra_schedulers.begin(), extra_schedulers.end());
         for (const std::string& s : schedulers) {
-          simulations.push_back(simulation("simulate-" + an + "-" + std::to_string(n) + "-" + s, a, n, "together", s,
-                                           b_.runs, b_.max_steps));
+          // The dissemination schedule needs a stack of at least 4 robots.
+          const int robots = s == "dissemination" ? std::max(n, 4) : n;
+          simulations.push_back(simulation("simulate-" + an + "-" + std::to_string(robots) + "-" + s, a, robots,
+                                           "together", s, b_.runs, b_.max_steps));
         }
       }
     }
