@@ -3,6 +3,7 @@
 #include "engine/analysis/end_components.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "geometry/errors.hpp"
+#include "geometry/text_io.hpp"
 
 #include <chrono>
 #include <new>
@@ -25,23 +26,48 @@ void Explorer::admit_growth(const V& v, std::size_t extra) {
   }
 }
 
+std::uint32_t Explorer::value_id(const Rational& v) {
+  // Few distinct values exist (the probabilities of a few views, their
+  // sums, the coins of a few distributions), so the table and its map stay
+  // small; an id fits in 32 bits by far.
+  const auto [it, added] = value_ids_.emplace(v, static_cast<std::uint32_t>(graph_.values.size()));
+  if (added) graph_.values.push_back(v);
+  return it->second;
+}
+
+void Explorer::index_values() {
+  value_ids_.clear();
+  for (std::size_t i = 0; i < graph_.values.size(); ++i) value_ids_.emplace(graph_.values[i], static_cast<std::uint32_t>(i));
+}
+
 void Explorer::record(const ActionRecord& a) {
   admit_growth(graph_.targets, a.count);
+  admit_growth(graph_.target_probability, a.count);
   admit_growth(graph_.actions, 1);
+  admit_growth(graph_.action_escape, 1);
+  admit_growth(graph_.action_coins, 1);
   admit_growth(graph_.target_begin, 1);
   ActionInfo info;
   info.robot = static_cast<std::uint16_t>(a.robot);
   info.compute = a.compute;
   info.escape = a.truncated;
+  // The escaping mass is exact: the residual of the distribution plus the
+  // probability of every dropped successor, so that the analyses can bound
+  // what the explored game does not know.
+  Rational escape = a.residual != nullptr ? *a.residual : Rational(0);
   for (std::size_t i = 0; i < a.count; ++i) {
     if (a.targets[i]) {
       graph_.targets.push_back(*a.targets[i]);
+      graph_.target_probability.push_back(value_id(*a.probabilities[i]));
     } else {
       info.escape = true;
+      escape += *a.probabilities[i];
       ++stats_.dropped;
     }
   }
   graph_.actions.push_back(info);
+  graph_.action_escape.push_back(value_id(escape));
+  graph_.action_coins.push_back(value_id(a.coins != nullptr ? *a.coins : Rational(0)));
   graph_.target_begin.push_back(graph_.targets.size());
   stats_.transitions += a.count;
   if (a.truncated) ++stats_.truncated_actions;
@@ -63,6 +89,7 @@ void Explorer::start_from(const Configuration& start) {
   robots_ = start.size();
   graph_ = GameGraph{};
   graph_.robots = robots_;
+  index_values();
   store_ = StateStore{};
   stats_ = ExplorationStats{};
   depth_.clear();
@@ -132,7 +159,7 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
 }
 
 Explorer::Mark Explorer::mark() const {
-  return {store_.size(), graph_.actions.size(), graph_.targets.size(), stats_.transitions, stats_.dropped,
+  return {store_.size(), graph_.actions.size(), graph_.targets.size(), graph_.values.size(), stats_.transitions, stats_.dropped,
           stats_.truncated_actions, stats_.max_depth_reached, work_.integer_states, work_.exact_fallbacks,
           store_full_};
 }
@@ -144,6 +171,14 @@ void Explorer::rollback(const Mark& m) {
   graph_.actions.resize(m.actions);
   graph_.target_begin.resize(m.actions + 1);
   graph_.targets.resize(m.targets);
+  graph_.target_probability.resize(m.targets);
+  graph_.action_escape.resize(m.actions);
+  graph_.action_coins.resize(m.actions);
+  // Values first met in the rolled-back state leave the table too: a
+  // resumed search meets them again in the same order, as an uninterrupted
+  // one does.
+  for (std::size_t i = m.values; i < graph_.values.size(); ++i) value_ids_.erase(graph_.values[i]);
+  graph_.values.resize(m.values);
   stats_.transitions = m.transitions;
   stats_.dropped = m.dropped;
   stats_.truncated_actions = m.truncated;
@@ -343,6 +378,12 @@ void Explorer::save(CheckpointWriter& out) const {
   }
   out.raw_vector(graph_.target_begin);
   out.raw_vector(graph_.targets);
+  out.raw_vector(graph_.target_probability);
+  out.raw_vector(graph_.action_escape);
+  out.raw_vector(graph_.action_coins);
+  // The exact values as text (format_rational), one string each.
+  out.u64(graph_.values.size());
+  for (const Rational& v : graph_.values) out.str(format_rational(v));
 }
 
 void Explorer::restore(CheckpointReader& in, const Configuration& start) {
@@ -384,6 +425,22 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   }
   graph_.target_begin = in.raw_vector<std::uint64_t>(actions + 1);
   graph_.targets = in.raw_vector<std::uint32_t>(std::numeric_limits<std::size_t>::max() / 8);
+  graph_.target_probability = in.raw_vector<std::uint32_t>(graph_.targets.size());
+  graph_.action_escape = in.raw_vector<std::uint32_t>(actions);
+  graph_.action_coins = in.raw_vector<std::uint32_t>(actions);
+  const std::size_t values = in.u64();
+  if (values == 0 || values > graph_.targets.size() + 2 * actions + 1) inconsistent("values");
+  graph_.values.clear();
+  for (std::size_t i = 0; i < values; ++i) {
+    try {
+      graph_.values.push_back(parse_rational(in.str()));
+    } catch (const InputError&) {
+      inconsistent("values");
+    }
+  }
+  if (graph_.values[0] != 0) inconsistent("values");
+  index_values();
+  if (value_ids_.size() != values) inconsistent("values");
   // The invariants every later step relies on, so that nothing past this
   // point can read out of bounds.
   if (depth_.size() != n || graph_.collision.size() != n) inconsistent("per-state arrays");
@@ -400,6 +457,13 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
     if (graph_.target_begin[i] > graph_.target_begin[i + 1]) inconsistent("target ranges");
   }
   for (StateId t : graph_.targets) if (t >= n) inconsistent("target");
+  if (graph_.target_probability.size() != graph_.targets.size() || graph_.action_escape.size() != actions ||
+      graph_.action_coins.size() != actions) {
+    inconsistent("probabilities");
+  }
+  for (const auto* ids : {&graph_.target_probability, &graph_.action_escape, &graph_.action_coins}) {
+    for (std::uint32_t v : *ids) if (v >= values) inconsistent("probabilities");
+  }
   for (std::size_t i = 1; i < n; ++i) {
     if (depth_[i] < depth_[i - 1]) inconsistent("depths");
   }

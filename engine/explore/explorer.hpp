@@ -12,6 +12,7 @@
 #include <atomic>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -122,7 +123,7 @@ public:
 private:
   /// What a state adds, to be rolled back when a limit stops its expansion.
   struct Mark {
-    std::size_t states, actions, targets, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
+    std::size_t states, actions, targets, values, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
     bool store_full;
   };
   void start_from(const Configuration& start);
@@ -149,6 +150,10 @@ private:
   std::size_t analysis_reserve() const;
   /// Appends one action with its targets to the graph and the statistics.
   void record(const ActionRecord& a);
+  /// The index of `v` in graph_.values, appended when new.
+  std::uint32_t value_id(const Rational& v);
+  /// Rebuilds value_ids_ from graph_.values (after a restore).
+  void index_values();
 
   NextStateGenerator generator_;
   ExplorationLimits limits_;
@@ -158,6 +163,7 @@ private:
   IntegerConfiguration decoded_;  ///< scratch of id_of()
   StateStore store_;
   GameGraph graph_;
+  std::map<Rational, std::uint32_t> value_ids_;  ///< graph_.values -> index
   ExplorationStats stats_;
   Similarity start_map_;
   // The breadth-first search between two states (what save() writes).

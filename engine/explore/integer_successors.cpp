@@ -69,12 +69,15 @@ IntegerSuccessors::ViewData& IntegerSuccessors::view_data(int key) {
   std::vector<Point> destinations;
   v.alt_begin.push_back(0);
   for (const Distribution& d : alts) {
+    Rational coins(0);
     for (const Outcome& o : d.outcomes) {
       destinations.push_back(o.destination);
       v.outcome_probability.push_back(intern(o.probability));
+      coins += o.probability * o.coins;
     }
     v.alt_begin.push_back(static_cast<std::uint32_t>(destinations.size()));
     v.residual.push_back(intern(d.residual));
+    v.coins.push_back(intern(coins));
   }
   // The frames of propose_frames(), kind by kind (schedulers/proposal_kinds.hpp):
   // an outcome with local destination u_j lands at p + z u_j (or p + z
@@ -177,6 +180,7 @@ void IntegerSuccessors::emit_compute(const IntegerConfiguration& c, int k, const
     act.robot = k;
     act.compute = true;
     act.residual = v.residual[a];
+    act.coins = v.coins[a];
     act.begin = static_cast<std::uint32_t>(out.outcomes.size());
     for (std::uint32_t j = v.alt_begin[a]; j < v.alt_begin[a + 1]; ++j) {
       const GaussianRational& r = rho[j];
@@ -280,6 +284,7 @@ void IntegerSuccessors::move_actions(const IntegerConfiguration& c, int k, Integ
     act.robot = k;
     act.compute = false;
     act.residual = zero_;
+    act.coins = zero_;
     act.begin = static_cast<std::uint32_t>(out.outcomes.size());
     IntegerOutcome o;
     o.probability = one_;

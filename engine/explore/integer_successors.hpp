@@ -29,6 +29,7 @@ struct IntegerAction {
   int robot = 0;
   bool compute = false;
   std::uint32_t residual = 0;  ///< probability id of the mass cut off by Expansion::max_outcomes
+  std::uint32_t coins = 0;     ///< value id (IntegerSuccessors::probability) of the expected coins
   std::uint32_t begin = 0, end = 0;  ///< outcomes [begin, end) of IntegerActions::outcomes
 };
 
@@ -63,7 +64,8 @@ public:
   /// is asked once per distinct view over the object's lifetime.
   bool actions(const IntegerConfiguration& c, IntegerActions& out);
 
-  /// The probability with id `id`; equal ids <=> equal probabilities.
+  /// The probability (or expected coins) with id `id`; equal ids <=> equal
+  /// values.  Probabilities and coins share the one table of exact values.
   const Rational& probability(std::uint32_t id) const { return probabilities_[id]; }
   bool positive(std::uint32_t id) const { return sgn(probabilities_[id]) > 0; }
 
@@ -86,6 +88,7 @@ private:
     std::vector<std::uint32_t> alt_begin;  ///< outcome offsets of each alternative, and the total
     std::vector<std::uint32_t> outcome_probability;
     std::vector<std::uint32_t> residual;
+    std::vector<std::uint32_t> coins;  ///< per alternative: the expected coins (sum of probability x coins)
     /// rho[kind * total + offset]: the global displacement factor of an
     /// outcome under a frame of that kind (see the .cpp).
     std::vector<GaussianRational> rho;

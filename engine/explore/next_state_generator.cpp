@@ -91,6 +91,15 @@ void NextStateGenerator::expand(std::string_view bytes, std::size_t robots, cons
     r.truncated = sgn(a.action.residual) > 0;
     r.targets = a.targets.data();
     r.count = a.targets.size();
+    w.probabilities.clear();
+    w.coins = 0;
+    for (const GeneratedOutcome& o : a.action.outcomes) {
+      w.probabilities.push_back(&o.probability);
+      w.coins += o.probability * o.coins;
+    }
+    r.probabilities = w.probabilities.data();
+    r.residual = &a.action.residual;
+    r.coins = &w.coins;
     r.exact = &a;
     sink(r);
   }
@@ -146,12 +155,14 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
   w.patches.clear();
   for (const IntegerAction& a : w.actions.actions) {
     w.targets.clear();
+    w.probabilities.clear();
     const std::size_t at = w.keys.size();
     begin_key(w.keys, a.robot, a.compute, a.residual, a.end - a.begin);
     for (std::uint32_t i = a.begin; i < a.end; ++i) {
       const IntegerOutcome& o = w.actions.outcomes[i];
       const std::optional<StateId> id = patch_id(c, a.robot, o, id_of, w);
       w.targets.push_back(id);
+      w.probabilities.push_back(&w.fast->probability(o.probability));
       w.keys.push_back(key_entry(id, o.probability));
     }
     if (!first_of_equal(w.keys, w.key_slots, at)) continue;
@@ -161,6 +172,9 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
     r.truncated = w.fast->positive(a.residual);
     r.targets = w.targets.data();
     r.count = w.targets.size();
+    r.probabilities = w.probabilities.data();
+    r.residual = &w.fast->probability(a.residual);
+    r.coins = &w.fast->probability(a.coins);
     sink(r);
   }
   return true;

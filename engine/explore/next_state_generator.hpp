@@ -55,6 +55,10 @@ struct ActionRecord {
   bool truncated = false;  ///< its distribution was cut by Expansion::max_outcomes
   const std::optional<StateId>* targets = nullptr;  ///< one per outcome
   std::size_t count = 0;
+  /// One per outcome, parallel to `targets`: the outcome's exact probability.
+  const Rational* const* probabilities = nullptr;
+  const Rational* residual = nullptr;  ///< the mass cut off by Expansion::max_outcomes (0 if none)
+  const Rational* coins = nullptr;     ///< expected coins of the action: sum of probability x coins
   /// The action in GMP rationals when the exact path expanded the state
   /// (what a goal reads), nullptr on the integer path.
   const ExpandedAction* exact = nullptr;
@@ -88,6 +92,8 @@ private:
   IntegerConfiguration parent, successor;
   std::string state_bytes, encoding;
   std::vector<std::optional<StateId>> targets;
+  std::vector<const Rational*> probabilities;  ///< of the action being recorded
+  Rational coins;                              ///< of the action being recorded (exact path)
   std::vector<Patch> patches;
   IdTable patch_slots;
   /// The actions kept so far, each as [length, header, sorted (target,

@@ -44,6 +44,8 @@ void expect_well_formed(const Explorer& ex) {
   ASSERT_EQ(g.action_begin.size(), n + 1);
   ASSERT_EQ(g.collision.size(), n);
   ASSERT_EQ(g.target_begin.size(), g.actions.size() + 1);
+  ASSERT_TRUE(g.quantitative());
+  ASSERT_EQ(g.values.front(), 0);
   EXPECT_EQ(g.action_begin.back(), g.actions.size());
   EXPECT_EQ(g.target_begin.back(), g.targets.size());
   EXPECT_EQ(g.initial, 0u);
@@ -79,8 +81,22 @@ void expect_well_formed(const Explorer& ex) {
       EXPECT_EQ(robot_of(acts[i].action.step), g.actions[a].robot);
       ASSERT_EQ(acts[i].targets.size(), acts[i].maps.size());
       std::size_t k = g.target_begin[a];
+      // The exact probabilities: each target's is its outcome's, the escape
+      // is the residual plus the dropped outcomes, and all sum to 1.
+      Rational escape = acts[i].action.residual, total = g.escape_mass(a), coins = 0;
+      for (std::size_t j = 0; j < acts[i].targets.size(); ++j) {
+        const GeneratedOutcome& o = acts[i].action.outcomes[j];
+        coins += o.probability * o.coins;
+        if (!acts[i].targets[j]) escape += o.probability;
+      }
+      EXPECT_EQ(g.escape_mass(a), escape) << "state " << s << " action " << i;
+      EXPECT_EQ(g.coins(a), coins) << "state " << s << " action " << i;
+      EXPECT_EQ(g.actions[a].escape, sgn(escape) > 0);
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) total += g.probability(t);
+      EXPECT_EQ(total, 1) << "state " << s << " action " << i;
       for (std::size_t j = 0; j < acts[i].targets.size(); ++j) {
         if (!acts[i].targets[j]) continue;
+        EXPECT_EQ(g.probability(k), acts[i].action.outcomes[j].probability);
         EXPECT_EQ(*acts[i].targets[j], g.targets[k++]);
         // The map sends the successor onto the stored state.
         const Configuration succ = successor(c, acts[i].action, acts[i].action.outcomes[j]);
@@ -223,6 +239,11 @@ void expect_same_exploration(const Explorer& a, const Explorer& b) {
   EXPECT_EQ(ga.target_begin, gb.target_begin);
   EXPECT_EQ(ga.targets, gb.targets);
   EXPECT_EQ(ga.explored, gb.explored);
+  // The probabilities, escapes and coins, and the table of their values.
+  EXPECT_EQ(ga.target_probability, gb.target_probability);
+  EXPECT_EQ(ga.action_escape, gb.action_escape);
+  EXPECT_EQ(ga.action_coins, gb.action_coins);
+  EXPECT_EQ(ga.values, gb.values);
   EXPECT_EQ(ga.collision, gb.collision);
   const ExplorationStats &sa = a.stats(), &sb = b.stats();
   EXPECT_EQ(sa.states, sb.states);

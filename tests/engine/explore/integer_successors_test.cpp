@@ -85,6 +85,11 @@ std::size_t expect_same(const Setting& s, const Configuration& start) {
   EXPECT_EQ(ga.target_begin, gb.target_begin);
   EXPECT_EQ(ga.targets, gb.targets);
   EXPECT_EQ(ga.collision, gb.collision);
+  // The probabilities, escapes and coins, and the table of their values.
+  EXPECT_EQ(ga.target_probability, gb.target_probability);
+  EXPECT_EQ(ga.action_escape, gb.action_escape);
+  EXPECT_EQ(ga.action_coins, gb.action_coins);
+  EXPECT_EQ(ga.values, gb.values);
   EXPECT_EQ(ga.explored, gb.explored);
   EXPECT_EQ(ga.actions.size(), gb.actions.size());
   for (std::size_t i = 0; i < std::min(ga.actions.size(), gb.actions.size()); ++i) {
