@@ -3,6 +3,7 @@
 #include "algorithms/distribution.hpp"
 #include "engine/analysis/strong_components.hpp"
 
+#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -28,15 +29,18 @@ std::size_t end_components_bytes(std::size_t states, std::size_t actions) {
   return states * 24 + states / 4 + actions / 8 + 4096;
 }
 
-EndComponents end_components(const GameGraph& g) {
+EndComponents end_components(const GameGraph& g) { return end_components(g, std::vector<bool>()); }
+
+EndComponents end_components(const GameGraph& g, const std::vector<bool>& inside) {
   const std::size_t n = g.states();
+  assert(inside.empty() || inside.size() == n);
   // The fixed part up front; the stacks are admitted as they grow.
   admit_allocation(n * 16 + n / 4 + g.actions.size() / 8);
   EndComponents ec;
   ec.action_kept.assign(g.actions.size(), false);
   for (std::size_t a = 0; a < g.actions.size(); ++a) ec.action_kept[a] = !g.actions[a].escape;
   std::vector<bool> alive(n, false);
-  for (StateId s = 0; s < n; ++s) alive[s] = g.explored[s];
+  for (StateId s = 0; s < n; ++s) alive[s] = g.explored[s] && (inside.empty() || inside[s]);
 
   std::vector<std::uint32_t> comp(n, kNone);
   StrongComponents scc(n);

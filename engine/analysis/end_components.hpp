@@ -27,6 +27,11 @@ struct EndComponents {
 /// reached throws out of it.
 EndComponents end_components(const GameGraph& g);
 
+/// The same, among the states where `inside` is true only (an action with a
+/// target outside is never part of an end component): e.g. the end
+/// components that avoid APART.  Precondition: inside.size() == g.states().
+EndComponents end_components(const GameGraph& g, const std::vector<bool>& inside);
+
 /// An upper bound of the memory end_components() allocates for a graph of
 /// this size (the explorer keeps it free while it explores).
 std::size_t end_components_bytes(std::size_t states, std::size_t actions);

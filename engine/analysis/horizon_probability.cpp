@@ -1,0 +1,77 @@
+#include "engine/analysis/horizon_probability.hpp"
+
+#include "algorithms/distribution.hpp"
+
+#include <cassert>
+
+namespace ascat {
+
+HorizonProbability horizon_probability(const GameGraph& g, const std::vector<bool>& apart, std::size_t horizon) {
+  assert(g.quantitative());
+  assert(apart.size() == g.states());
+  const std::size_t n = g.states();
+  // Four vectors of rationals: the lower and upper values at h - 1 and at h.
+  // A rational is two GMP integers; their limbs grow with the horizon and
+  // are not counted here.
+  admit_allocation(4 * n * sizeof(Rational));
+  std::vector<Rational> lower(n), upper(n), next_lower(n), next_upper(n);
+  for (StateId s = 0; s < n; ++s) {
+    // At horizon 0 every state's value is known, explored or not: whether
+    // it is APART.
+    lower[s] = upper[s] = apart[s] ? 0 : 1;
+  }
+  HorizonProbability out;
+  out.by_horizon.push_back({lower[g.initial], upper[g.initial]});
+  Rational sum_lower, sum_upper, term;
+  for (std::size_t h = 1; h <= horizon; ++h) {
+    for (StateId s = 0; s < n; ++s) {
+      poll_stop();
+      if (apart[s]) {
+        // APART is absorbing (a safe zone): the run is scattered for ever.
+        next_lower[s] = next_upper[s] = 0;
+        continue;
+      }
+      if (!g.explored[s]) {
+        // Nothing is known of its actions: any value is possible.
+        next_lower[s] = 0;
+        next_upper[s] = 1;
+        continue;
+      }
+      if (g.first_action(s) == g.end_action(s)) {
+        next_lower[s] = lower[s];
+        next_upper[s] = upper[s];
+        continue;
+      }
+      // The scheduler maximises each end separately: the lower end is the
+      // best the scheduler surely gets, the upper end the best it could
+      // get, whatever the escaping mass does.
+      bool first = true;
+      for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+        sum_lower = 0;
+        sum_upper = g.escape_mass(a);
+        for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+          const Rational& p = g.probability(t);
+          const StateId u = g.targets[t];
+          if (sgn(lower[u]) != 0) {
+            term = p * lower[u];
+            sum_lower += term;
+          }
+          if (sgn(upper[u]) != 0) {
+            term = p * upper[u];
+            sum_upper += term;
+          }
+        }
+        if (first || sum_lower > next_lower[s]) next_lower[s] = sum_lower;
+        if (first || sum_upper > next_upper[s]) next_upper[s] = sum_upper;
+        first = false;
+      }
+    }
+    lower.swap(next_lower);
+    upper.swap(next_upper);
+    out.by_horizon.push_back({lower[g.initial], upper[g.initial]});
+  }
+  out.value = out.by_horizon.back();
+  return out;
+}
+
+}  // namespace ascat
