@@ -14,10 +14,15 @@ add_library(ascat_engine
   io/file_io.cpp io/json_io.cpp io/checkpoint.cpp io/monitor.cpp io/start.cpp
   simulate/sample_outcome.cpp simulate/simulator.cpp
   analysis/strong_components.cpp analysis/end_components.cpp analysis/good_end_component.cpp
+  analysis/horizon_probability.cpp analysis/expected_cost.cpp analysis/round_product.cpp
   explore/state_store.cpp explore/successor_generator.cpp explore/integer_successors.cpp
   explore/next_state_generator.cpp explore/explorer.cpp
   certificate/certificate.cpp certificate/certificate_check.cpp certificate/witness_writer.cpp
   certificate/concrete_path.cpp
-  search/question.cpp search/question_registry.cpp search/search.cpp search/robot_subsets.cpp
+  search/question.cpp search/question_registry.cpp search/search.cpp search/robot_subsets.cpp search/game_analysis.cpp
   ${question_sources})
 target_link_libraries(ascat_engine PUBLIC ascat_schedulers nlohmann_json::nlohmann_json Threads::Threads)
+# Only the numeric part of the expected costs uses Eigen (header-only): its
+# include directory is given to that file alone.
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set_source_files_properties(analysis/expected_cost.cpp PROPERTIES INCLUDE_DIRECTORIES "${eigen_include}")
