@@ -1,6 +1,7 @@
-add_executable(ascat main.cpp common_options.cpp algorithms_command.cpp simulate_command.cpp
+add_executable(ascat main.cpp common_options.cpp game_options.cpp algorithms_command.cpp simulate_command.cpp
   search_command.cpp
   verify_command.cpp
+  analyze_command.cpp
   # COMMAND SOURCES
 )
 target_link_libraries(ascat PRIVATE ascat_engine Boost::program_options)

@@ -17,6 +17,7 @@ int run_algorithms(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
 int run_search(const std::vector<std::string>& args);
 int run_verify(const std::vector<std::string>& args);
+int run_analyze(const std::vector<std::string>& args);
 // COMMAND DECLARATIONS
 
 }  // namespace ascat::cli

@@ -20,6 +20,7 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
       {"simulate", {ascat::cli::run_simulate, "run an algorithm under a simulation scheduler"}},
       {"search", {ascat::cli::run_search, "explore the game between scheduler and coins; find counterexamples"}},
       {"verify", {ascat::cli::run_verify, "re-check a certificate (ascat-witness/1) from scratch"}},
+      {"analyze", {ascat::cli::run_analyze, "quantitative answers on the explored game: probabilities, expected coins and rounds"}},
       // COMMAND TABLE
   };
   return c;

@@ -4,6 +4,7 @@
 // active robots live in the engine.
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/game_options.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/file_io.hpp"
 #include "engine/io/start.hpp"
@@ -14,7 +15,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -23,45 +23,6 @@
 namespace ascat::cli {
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
-
-/// Ctrl-C sets g_interrupted instead of ending the process while it lives.
-class SigintScope {
-public:
-  SigintScope() : previous_((g_interrupted.store(false), std::signal(SIGINT, on_sigint))) {}
-  ~SigintScope() { std::signal(SIGINT, previous_); }
-  SigintScope(const SigintScope&) = delete;
-  SigintScope& operator=(const SigintScope&) = delete;
-
-private:
-  void (*previous_)(int);
-};
-
-std::vector<Rational> parse_rational_list(const std::string& opt, const std::string& text) {
-  std::vector<Rational> v;
-  if (text.empty() || text == "none") return v;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    try {
-      v.push_back(parse_rational(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    } catch (const InputError& e) {
-      throw InputError("--" + opt + ": " + e.what());
-    }
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return v;
-}
-
-std::string join(const std::vector<Rational>& v) {
-  if (v.empty()) return "none";
-  std::string s;
-  for (const Rational& q : v) s += (s.empty() ? "" : ",") + format_rational(q);
-  return s;
-}
 
 po::options_description search_options() {
   // The help names the registered questions: all of them, and those that
@@ -78,23 +39,15 @@ po::options_description search_options() {
   po::options_description d("ascat search");
   add_algorithm_options(d);
   add_model_options(d);
+  add_start_options(d);
+  d.add_options()("question", po::value<std::string>()->default_value("scatter"), question_names.c_str());
+  add_proposal_options(d);
   d.add_options()
-      ("start", po::value<std::string>()->default_value("together"), "together|line|stacks:a,b,...|random|FILE.json")
-      ("seed", po::value<std::uint64_t>()->default_value(1), "seed for --start random")
-      ("question", po::value<std::string>()->default_value("scatter"), question_names.c_str())
-      ("proposals", po::value<std::string>()->default_value("extended"), "basic|extended")
-      ("scales", po::value<std::string>()->default_value("none"), "extended: extra frame scales, e.g. 2,1/2")
-      ("fractions", po::value<std::string>()->default_value("none"), "extended: extra stops at these fractions of the way, e.g. 1/2,1/3")
       ("active", po::value<std::string>(), active_help.c_str())
-      ("strategy", po::value<std::string>(), strategy_help.c_str())
-      ("quotient", po::value<std::string>(), "similarity|direct-similarity|translation (default: similarity; translation when --min-move > 0)")
-      ("arithmetic", po::value<std::string>()->default_value("integer-first"),
-       "integer-first (successors in 64/128-bit integers where they suffice, GMP rationals otherwise) | exact (the reference generator in GMP rationals for every state; same results, slower: for cross-checks)")
-      ("max-states", po::value<std::size_t>()->default_value(2000000), "states stored at most")
-      ("max-depth", po::value<std::size_t>(), "breadth-first depth explored at most")
-      ("max-coord-bits", po::value<std::size_t>()->default_value(128), "drop successors with larger canonical coordinates")
-      ("time-limit", po::value<double>()->default_value(0), "seconds (0: none), the analysis and the certificate included; with --resume, all the runs together")
-      ("memory-limit", po::value<std::size_t>()->default_value(0), "resident MiB of the process (0: 90 % of the memory available at the start)")
+      ("strategy", po::value<std::string>(), strategy_help.c_str());
+  add_exploration_options(
+      d, "seconds (0: none), the analysis and the certificate included; with --resume, all the runs together");
+  d.add_options()
       ("checkpoint", po::value<std::string>(), "save the search to DIR (created if missing) every --checkpoint-every seconds and when a limit stops it")
       ("checkpoint-every", po::value<double>()->default_value(60), "seconds between two checkpoints (at least 10 times the time one takes)")
       ("resume", po::value<std::string>(), "continue the search saved in DIR, with its options (only limits, --checkpoint-every and output options may be given)")
@@ -223,18 +176,6 @@ const Question& find_question(const std::string& name) {
   return *q;
 }
 
-ProposalOptions proposal_options(const po::variables_map& vm) {
-  ProposalOptions po;
-  po.set = parse_proposal_set(vm["proposals"].as<std::string>());
-  po.scales = parse_rational_list("scales", vm["scales"].as<std::string>());
-  po.fractions = parse_rational_list("fractions", vm["fractions"].as<std::string>());
-  for (const Rational& q : po.scales) if (q <= 0) throw InputError("--scales must be positive");
-  for (const Rational& q : po.fractions) {
-    if (q <= 0 || q >= 1) throw InputError("--fractions must lie strictly between 0 and 1, not " + format_rational(q));
-  }
-  return po;
-}
-
 /// --strategy and --active: which robots act, for path questions only.
 void choose_robots(const po::variables_map& vm, int robots, SearchRequest& r) {
   const Question& q = *r.question;
@@ -254,32 +195,6 @@ void choose_robots(const po::variables_map& vm, int robots, SearchRequest& r) {
     }
     r.proposals.active.push_back(static_cast<int>(a.get_num().get_si()));
   }
-}
-
-Quotient choose_quotient(const po::variables_map& vm, const Model& model) {
-  const bool delta = sgn(model.min_move) > 0;
-  const Quotient q = vm.count("quotient") ? parse_quotient(vm["quotient"].as<std::string>())
-                     : delta              ? Quotient::translation
-                                          : Quotient::similarity;
-  if (delta && q != Quotient::translation) {
-    // A loop that shrinks in a scale quotient is no execution once moves must
-    // cover delta; translations keep lengths, so min-move stays meaningful.
-    throw InputError("--min-move > 0 needs --quotient translation (a quotient by scalings would let loops shrink)");
-  }
-  return q;
-}
-
-ExplorationLimits exploration_limits(const po::variables_map& vm) {
-  ExplorationLimits lim;
-  lim.max_states = vm["max-states"].as<std::size_t>();
-  if (lim.max_states < 1 || lim.max_states > 4000000000ULL) throw InputError("--max-states must be between 1 and 4e9");
-  if (vm.count("max-depth")) lim.max_depth = vm["max-depth"].as<std::size_t>();
-  lim.max_coord_bits = vm["max-coord-bits"].as<std::size_t>();
-  lim.time_limit = vm["time-limit"].as<double>();
-  if (lim.time_limit < 0) throw InputError("--time-limit must be >= 0");
-  // MiB are shifted into bytes: a larger value would wrap to a tiny limit.
-  lim.memory_limit_mb = unsigned_option(vm, "memory-limit", 0, std::uint64_t{1} << 40);
-  return lim;
 }
 
 /// Every check of the options, before any work.  `outputs` gets --witness,
@@ -304,9 +219,7 @@ SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkp
     outputs.add("--witness", c.witness_file);
   }
   outputs.check();
-  if (!s.algorithm->alternatives(View{s.model.dimension, true, std::vector<Point>{Point{}}}, s.expansion).front().exact) {
-    throw InputError("algorithm '" + s.algorithm->spec().name + "' with these parameters is not exact (simulation only)");
-  }
+  check_exact(s);
   Rng rng(vm["seed"].as<std::uint64_t>());
   r.start_spec = vm["start"].as<std::string>();
   r.start = make_start(r.start_spec, s.robots, s.model, rng);
@@ -315,7 +228,7 @@ SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkp
   r.model = s.model;
   r.expansion = s.expansion;
   r.progress = vm.count("quiet") == 0;
-  r.interrupt = &g_interrupted;
+  r.interrupt = SigintScope::flag();
   c.resumed = checkpoint.resume != nullptr;
   r.checkpoint = std::move(checkpoint);
   r.checkpoint.options = stored_options(vm);
@@ -325,14 +238,6 @@ SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkp
 }
 
 // --- The report.
-
-std::string algorithm_text(const Algorithm& a) {
-  const AlgorithmSpec spec = a.spec();
-  std::ostringstream alg;
-  alg << spec.name;
-  for (const auto& [k, v] : spec.params) alg << " " << k << "=" << v;
-  return alg.str();
-}
 
 QuestionReport question_report(const SearchCommand& c, const SearchOutcome& o) {
   return QuestionReport{o.findings, o.stop, o.stopped_in, c.witness_file};
@@ -416,7 +321,7 @@ void print_setting(const SearchCommand& c, const SearchOutcome& o, std::ostream&
       << "model: " << describe(r.model) << "\n"
       << "robots: " << c.setup.robots << ", start: " << r.start_spec << "\n"
       << "proposals: " << to_string(po.set);
-  if (po.set == ProposalSet::extended) out << " (scales " << join(po.scales) << ", fractions " << join(po.fractions) << ")";
+  if (po.set == ProposalSet::extended) out << " (scales " << join_rationals(po.scales) << ", fractions " << join_rationals(po.fractions) << ")";
   if (!o.active.empty()) {
     out << ", active robots:";
     for (int robot : o.active) out << " " << robot;
