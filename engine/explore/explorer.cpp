@@ -30,9 +30,12 @@ std::uint32_t Explorer::value_id(const Rational& v) {
   // Few distinct values exist (the probabilities of a few views, their
   // sums, the coins of a few distributions), so the table and its map stay
   // small; an id fits in 32 bits by far.
-  const auto [it, added] = value_ids_.emplace(v, static_cast<std::uint32_t>(graph_.values.size()));
-  if (added) graph_.values.push_back(v);
-  return it->second;
+  // Looked up before inserting: emplace() would copy the rational first.
+  if (const auto it = value_ids_.find(v); it != value_ids_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(graph_.values.size());
+  value_ids_.emplace(v, id);
+  graph_.values.push_back(v);
+  return id;
 }
 
 void Explorer::index_values() {
@@ -54,19 +57,23 @@ void Explorer::record(const ActionRecord& a) {
   // The escaping mass is exact: the residual of the distribution plus the
   // probability of every dropped successor, so that the analyses can bound
   // what the explored game does not know.
-  Rational escape = a.residual != nullptr ? *a.residual : Rational(0);
+  // Nearly every action escapes nothing: its escape is values[0] without
+  // any rational arithmetic.
+  std::optional<Rational> escape;
+  if (a.truncated) escape = *a.residual;
   for (std::size_t i = 0; i < a.count; ++i) {
     if (a.targets[i]) {
       graph_.targets.push_back(*a.targets[i]);
       graph_.target_probability.push_back(value_id(*a.probabilities[i]));
     } else {
       info.escape = true;
-      escape += *a.probabilities[i];
+      if (!escape) escape = Rational(0);
+      *escape += *a.probabilities[i];
       ++stats_.dropped;
     }
   }
   graph_.actions.push_back(info);
-  graph_.action_escape.push_back(value_id(escape));
+  graph_.action_escape.push_back(escape ? value_id(*escape) : 0);
   graph_.action_coins.push_back(value_id(a.coins != nullptr ? *a.coins : Rational(0)));
   graph_.target_begin.push_back(graph_.targets.size());
   stats_.transitions += a.count;
