@@ -20,12 +20,47 @@ HorizonProbability horizon_probability(const GameGraph& g, const std::vector<boo
     // it is APART.
     lower[s] = upper[s] = apart[s] ? 0 : 1;
   }
+  // V_H(initial) reads V_h only at the states within H - h steps of the
+  // initial state: the states in breadth-first order with their distance,
+  // so that step h runs over a prefix of that order.  A game much larger
+  // than the horizon's ball (a search truncated at millions of states)
+  // costs only its ball.
+  admit_allocation(n * sizeof(StateId) + n / 8);
+  std::vector<StateId> order{g.initial};
+  std::vector<std::size_t> level_end;  // level_end[d]: end of distance d in `order`
+  {
+    std::vector<bool> seen(n, false);
+    seen[g.initial] = true;
+    std::size_t head = 0;
+    while (head < order.size() && level_end.size() < horizon) {
+      const std::size_t end = order.size();
+      for (; head < end; ++head) {
+        poll_stop();
+        const StateId s = order[head];
+        if (apart[s] || !g.explored[s]) continue;
+        for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+          for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+            const StateId u = g.targets[t];
+            if (!seen[u]) {
+              seen[u] = true;
+              order.push_back(u);
+            }
+          }
+        }
+      }
+      level_end.push_back(end);
+    }
+    while (level_end.size() < horizon + 1) level_end.push_back(order.size());
+  }
   HorizonProbability out;
   out.by_horizon.push_back({lower[g.initial], upper[g.initial]});
   Rational sum_lower, sum_upper, term;
   for (std::size_t h = 1; h <= horizon; ++h) {
-    for (StateId s = 0; s < n; ++s) {
+    // The states within horizon - h steps.
+    const std::size_t count = level_end[horizon - h];
+    for (std::size_t i = 0; i < count; ++i) {
       poll_stop();
+      const StateId s = order[i];
       if (apart[s]) {
         // APART is absorbing (a safe zone): the run is scattered for ever.
         next_lower[s] = next_upper[s] = 0;

@@ -134,9 +134,21 @@ AnalysisOutcome run_analysis(const AnalysisRequest& r) {
           none.reason = "more than " + std::to_string(kRoundProductMaxRobots) + " robots";
           out.rounds = none;
         } else {
-          const RoundProduct p = round_product(g, facts.apart, facts.idle);
-          out.round_states = p.graph.states();
-          out.rounds = expected_cost(p.graph, p.apart, p.rounds);
+          // A round needs a Look-Compute of every robot, so an end component
+          // where one robot never computes ends no round: the product can
+          // only be infinite through a fair end component (or a region
+          // without exit), which the game itself shows.  The game with no
+          // costs decides that, and whether the game is complete enough;
+          // the product, up to 3^robots times larger, is built only when a
+          // finite value is to be computed.
+          const ExpectedCost qualitative = expected_cost(g, facts.apart, std::vector<Rational>(g.actions.size()));
+          if (qualitative.status != CostStatus::finite) {
+            out.rounds = qualitative;
+          } else {
+            const RoundProduct p = round_product(g, facts.apart, facts.idle);
+            out.round_states = p.graph.states();
+            out.rounds = expected_cost(p.graph, p.apart, p.rounds);
+          }
         }
       }
     } catch (const LimitReached& e) {
