@@ -57,6 +57,8 @@ ascat_test(engine/simulate/simulator_test.cpp)
 
 ascat_test(engine/analysis/end_components_test.cpp)
 ascat_test(engine/analysis/strong_components_test.cpp)
+ascat_test(engine/analysis/horizon_probability_test.cpp)
+ascat_test(engine/analysis/expected_cost_test.cpp)
 
 ascat_test(engine/explore/state_store_test.cpp)
 ascat_test(engine/explore/explorer_test.cpp)
@@ -75,3 +77,4 @@ ascat_test(cli/cli_test.cpp)
 ascat_test(cli/search_cli_test.cpp)
 ascat_test(cli/bad_input_test.cpp)
 ascat_test(cli/golden_test.cpp)
+ascat_test(cli/analyze_cli_test.cpp)
