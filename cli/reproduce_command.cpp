@@ -36,7 +36,7 @@ po::options_description reproduce_options() {
       ("out", po::value<std::string>()->default_value("results"), "directory of the report (created if missing)")
       ("jobs", po::value<std::size_t>(), "commands run at a time (default: the number of cores)")
       ("cells", po::value<std::string>(), "run only these cells (ids as in table1.json, e.g. blind-none-line-rigid) "
-                                           "and 'complexity', comma-separated; default: all")
+                                           "and 'complexity', 'introduction', comma-separated; default: all")
       ("quiet", "no progress line on stderr");
   return d;
 }
@@ -118,10 +118,11 @@ void select(ReproductionPlan& plan, const std::string& list) {
     std::size_t e = list.find(',', b);
     if (e == std::string::npos) e = list.size();
     const std::string name = list.substr(b, e - b);
-    bool found = name == "complexity";
+    bool found = name == "complexity" || name == "introduction";
     for (const CellPlan& c : plan.cells) found = found || c.cell.id() == name;
     if (!found) {
-      throw InputError("--cells: unknown cell '" + excerpt(name) + "' (expected complexity or one of " + known + ")");
+      throw InputError("--cells: unknown cell '" + excerpt(name) + "' (expected complexity, introduction or one of " +
+                       known + ")");
     }
     names.push_back(name);
     b = e + 1;
@@ -133,6 +134,7 @@ void select(ReproductionPlan& plan, const std::string& list) {
   }
   plan.cells = std::move(kept);
   if (!named("complexity")) plan.complexity = {};
+  if (!named("introduction")) plan.introduction.clear();
 }
 
 }  // namespace
@@ -171,6 +173,10 @@ int run_reproduce(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < plan.complexity.lower.size(); ++i) tasks.push_back(task_for({&plan.complexity.lower[i], &lower[i]}, out_dir));
   for (std::size_t i = 0; i < plan.complexity.upper.size(); ++i) tasks.push_back(task_for({&plan.complexity.upper[i], &upper[i]}, out_dir));
   for (std::size_t i = 0; i < plan.complexity.exact.size(); ++i) tasks.push_back(task_for({&plan.complexity.exact[i], &exact[i]}, out_dir));
+  std::vector<JobOutcome> introduction(plan.introduction.size());
+  for (std::size_t i = 0; i < plan.introduction.size(); ++i) {
+    tasks.push_back(task_for({&plan.introduction[i], &introduction[i]}, out_dir));
+  }
   for (std::size_t c = 0; c < plan.cells.size(); ++c) {
     for (std::size_t k = 0; k < plan.cells[c].evidence.size(); ++k) {
       for (std::size_t i = 0; i < plan.cells[c].evidence[k].jobs.size(); ++i) {
@@ -229,7 +235,8 @@ int run_reproduce(const std::vector<std::string>& args) {
   std::string csv_upper, csv_lower;
   const bool complexity = !plan.complexity.upper.empty() || !plan.complexity.exact.empty() || !plan.complexity.lower.empty();
   if (complexity) table["complexity"] = complexity_report(plan.complexity, upper, exact, lower, csv_upper, csv_lower);
-  for (const auto* v : {&upper, &exact, &lower}) for (const JobOutcome& o : *v) failures += job_failed(o);
+  if (!plan.introduction.empty()) table["introduction"] = introduction_report(plan.introduction, introduction);
+  for (const auto* v : {&upper, &exact, &lower, &introduction}) for (const JobOutcome& o : *v) failures += job_failed(o);
   const std::string md = table1_markdown(table);
 
   OutputFiles files;

@@ -289,13 +289,14 @@ CellPlan plan_cell(const Table1Cell& c, const ReproductionBounds& b) {
   return p.take();
 }
 
+/// A simulation outside the cells (in the algorithm's own model).
 Job complexity_simulation(const std::string& name, const Args& algorithm, int robots, const std::string& scheduler,
-                          std::size_t runs, std::size_t max_steps) {
+                          std::size_t runs, std::size_t max_steps, const std::string& start = "together") {
   Job j;
   j.name = name;
   j.algorithm = describe_member(algorithm);
   j.args = Args{"simulate"} + algorithm +
-           Args{"--robots", std::to_string(robots), "--start", "together", "--scheduler", scheduler, "--runs",
+           Args{"--robots", std::to_string(robots), "--start", start, "--scheduler", scheduler, "--runs",
                 std::to_string(runs), "--seed", "1", "--max-steps", std::to_string(max_steps), "--json"};
   return j;
 }
@@ -337,6 +338,14 @@ ReproductionPlan plan_reproduction(Effort effort) {
   plan.bounds = reproduction_bounds(effort);
   for (const Table1Cell& c : table1_cells()) plan.cells.push_back(plan_cell(c, plan.bounds));
   plan.complexity = plan_complexity(plan.bounds);
+  Job path;
+  path.name = "dp09-new-multiplicity";
+  path.algorithm = "dp09";
+  path.args = {"search", "--algorithm", "dp09", "--start", "stacks:2,3", "--question", "new-multiplicity",
+               "--max-states", std::to_string(plan.bounds.max_states), "--json", "--quiet"};
+  const Job example = complexity_simulation("dp09-new-multiplicity-example", {"--algorithm", "dp09"}, 5,
+                                            "new-multiplicity-example", plan.bounds.theorem_runs, 1000, "stacks:2,3");
+  plan.introduction = {path, example};
   return plan;
 }
 

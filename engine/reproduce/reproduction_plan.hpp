@@ -89,6 +89,10 @@ struct ReproductionPlan {
   ReproductionBounds bounds;
   std::vector<CellPlan> cells;  ///< in table1_cells() order
   ComplexityPlan complexity;
+  /// The introduction's ASYNC example (dp09 from stacks of 2 and 3 creates
+  /// a new multiplicity point): the path search of the new-multiplicity
+  /// question, then the example's scheduler.
+  std::vector<Job> introduction;
 };
 
 /// The plan of `effort`.  Deterministic: the same effort gives the same

@@ -438,6 +438,24 @@ std::string table1_markdown(const Json& table) {
     for (const Json& n : c["notes"]) md << "\nNote: " << n.get<std::string>() << "\n";
     md << "\n";
   }
+  if (table.contains("introduction")) {
+    md << "## The introduction's ASYNC example (dp09, stacks of 2 and 3)\n\n";
+    for (const Json& e : table["introduction"]) {
+      const std::string kind = e["kind"];
+      if (kind == "path-search") {
+        md << "- path search: " << e["verdict"].get<std::string>() << " (" << e["states"].get<std::size_t>()
+           << " states): the scheduler can create a new multiplicity point\n";
+      } else if (kind == "error") {
+        md << "- ERROR: " << e["message"].get<std::string>() << "\n";
+      } else {
+        md << "- scheduler `" << e["scheduler"].get<std::string>() << "`, " << e["runs"].get<std::size_t>() << " runs:";
+        for (const auto& [name, f] : e["figures"].items()) md << " " << name << " " << fixed(f.value("mean", 0.0), 3);
+        md << " (mean per run)\n";
+      }
+      md << "  `" << e["command"].get<std::string>() << "`\n";
+    }
+    md << "\n";
+  }
   if (table.contains("complexity")) {
     const Json& x = table["complexity"];
     md << "## Complexity (Algorithm 1 and the dissemination lower bound)\n\n"
@@ -480,6 +498,29 @@ std::string table1_markdown(const Json& table) {
     }
   }
   return md.str();
+}
+
+Json introduction_report(const std::vector<Job>& jobs, const std::vector<JobOutcome>& outcomes) {
+  Json out = Json::array();
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = jobs[i];
+    const auto j = parsed(outcomes[i].out);
+    if (job_failed(outcomes[i]) || !j) {
+      out.push_back(error_object(job, outcomes[i]));
+    } else if (job.args[0] == "search") {
+      Json m;
+      m["kind"] = "path-search";
+      m["command"] = command_line(job.args);
+      m["question"] = j->value("question", "");
+      m["verdict"] = j->value("verdict", "");
+      m["states"] = j->value("states", 0);
+      if (j->contains("path") && (*j)["path"].is_object()) m["path"] = (*j)["path"];
+      out.push_back(m);
+    } else {
+      out.push_back(theorem_object(job, outcomes[i]));
+    }
+  }
+  return out;
 }
 
 Json complexity_report(const ComplexityPlan& plan, const std::vector<JobOutcome>& upper,

@@ -57,4 +57,9 @@ Json complexity_report(const ComplexityPlan& plan, const std::vector<JobOutcome>
                        const std::vector<JobOutcome>& exact, const std::vector<JobOutcome>& lower,
                        std::string& csv_upper, std::string& csv_lower);
 
+/// The introduction's example ("introduction" in table1.json): the path
+/// search's verdict and the example scheduler's figures, each with its
+/// command.  Precondition: `outcomes` has one entry per job.
+Json introduction_report(const std::vector<Job>& jobs, const std::vector<JobOutcome>& outcomes);
+
 }  // namespace ascat
