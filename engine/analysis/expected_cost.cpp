@@ -88,15 +88,8 @@ bool evaluate(const GameGraph& g, const Collapsed& cg, const std::vector<double>
 
 }  // namespace
 
-std::vector<Rational> coin_costs(const GameGraph& g) {
-  assert(g.quantitative());
-  std::vector<Rational> c;
-  c.reserve(g.actions.size());
-  for (std::size_t a = 0; a < g.actions.size(); ++a) c.push_back(g.coins(a));
-  return c;
-}
-
-ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, const std::vector<Rational>& cost) {
+ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, const std::vector<std::uint32_t>& cost,
+                           const std::vector<Rational>& cost_values) {
   assert(g.quantitative());
   assert(apart.size() == g.states());
   assert(cost.size() == g.actions.size());
@@ -127,7 +120,7 @@ ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, c
           continue;
         }
         if (g.actions[a].compute) computes[g.actions[a].robot] = true;
-        if (sgn(cost[a]) > 0) costly = true;
+        if (sgn(cost_values[cost[a]]) > 0) costly = true;
       }
     }
     const bool fair = std::all_of(computes.begin(), computes.end(), [](bool b) { return b; });
@@ -217,7 +210,7 @@ ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, c
       if (!is_exit(s, a)) continue;
       const std::uint64_t at = count[cg.node[s]]++;
       cg.exits[at] = a;
-      cg.exit_cost[at] = cost[a].get_d();
+      cg.exit_cost[at] = cost_values[cost[a]].get_d();
     }
   }
   std::vector<double> probability(g.values.size());

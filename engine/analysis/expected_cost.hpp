@@ -8,6 +8,7 @@
 #include "engine/analysis/game_graph.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,15 +53,17 @@ struct ExpectedCost {
 /// game is incomplete; a finite value only when every state reachable from
 /// g.initial without APART is explored and no action there escapes,
 /// otherwise the status is not_available.
+/// The cost of action a is cost_values[cost[a]]: indexes into a table of
+/// distinct values, as the graph keeps its coins (g.action_coins, g.values),
+/// so that millions of actions need no rational each.
 /// Preconditions: g.quantitative(); apart.size() == g.states();
-/// cost.size() == g.actions.size(), every cost >= 0.
+/// cost.size() == g.actions.size(); every index below cost_values.size(),
+/// every value >= 0.
 /// Cost: end_components() once, O(states + transitions) graph passes, then
 /// value iteration (at most 1000 sweeps) and a few sparse LU factorisations
 /// of the collapsed game; memory admitted through the installed StopSignal,
 /// which the loops poll.
-ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, const std::vector<Rational>& cost);
-
-/// The per-action costs of coins: g.coins(a).
-std::vector<Rational> coin_costs(const GameGraph& g);
+ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, const std::vector<std::uint32_t>& cost,
+                           const std::vector<Rational>& cost_values);
 
 }  // namespace ascat

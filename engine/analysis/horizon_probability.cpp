@@ -3,6 +3,7 @@
 #include "algorithms/distribution.hpp"
 
 #include <cassert>
+#include <cstdint>
 
 namespace ascat {
 
@@ -10,16 +11,6 @@ HorizonProbability horizon_probability(const GameGraph& g, const std::vector<boo
   assert(g.quantitative());
   assert(apart.size() == g.states());
   const std::size_t n = g.states();
-  // Four vectors of rationals: the lower and upper values at h - 1 and at h.
-  // A rational is two GMP integers; their limbs grow with the horizon and
-  // are not counted here.
-  admit_allocation(4 * n * sizeof(Rational));
-  std::vector<Rational> lower(n), upper(n), next_lower(n), next_upper(n);
-  for (StateId s = 0; s < n; ++s) {
-    // At horizon 0 every state's value is known, explored or not: whether
-    // it is APART.
-    lower[s] = upper[s] = apart[s] ? 0 : 1;
-  }
   // V_H(initial) reads V_h only at the states within H - h steps of the
   // initial state: the states in breadth-first order with their distance,
   // so that step h runs over a prefix of that order.  A game much larger
@@ -52,8 +43,21 @@ HorizonProbability horizon_probability(const GameGraph& g, const std::vector<boo
     }
     while (level_end.size() < horizon + 1) level_end.push_back(order.size());
   }
+  // Four vectors of rationals over the ball only, indexed by the position
+  // in `order` (a rational is two GMP integers with their limbs, some 100
+  // bytes: per state of a large game that would be most of the memory).
+  const std::size_t m = order.size();
+  admit_allocation(m * (4 * 3 * sizeof(Rational)) + n * sizeof(std::uint32_t));
+  std::vector<std::uint32_t> position(n, 0);
+  for (std::size_t i = 0; i < m; ++i) position[order[i]] = static_cast<std::uint32_t>(i);
+  std::vector<Rational> lower(m), upper(m), next_lower(m), next_upper(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    // At horizon 0 every state's value is known, explored or not: whether
+    // it is APART.
+    lower[i] = upper[i] = apart[order[i]] ? 0 : 1;
+  }
   HorizonProbability out;
-  out.by_horizon.push_back({lower[g.initial], upper[g.initial]});
+  out.by_horizon.push_back({lower[0], upper[0]});
   Rational sum_lower, sum_upper, term;
   for (std::size_t h = 1; h <= horizon; ++h) {
     // The states within horizon - h steps.
@@ -63,18 +67,18 @@ HorizonProbability horizon_probability(const GameGraph& g, const std::vector<boo
       const StateId s = order[i];
       if (apart[s]) {
         // APART is absorbing (a safe zone): the run is scattered for ever.
-        next_lower[s] = next_upper[s] = 0;
+        next_lower[i] = next_upper[i] = 0;
         continue;
       }
       if (!g.explored[s]) {
         // Nothing is known of its actions: any value is possible.
-        next_lower[s] = 0;
-        next_upper[s] = 1;
+        next_lower[i] = 0;
+        next_upper[i] = 1;
         continue;
       }
       if (g.first_action(s) == g.end_action(s)) {
-        next_lower[s] = lower[s];
-        next_upper[s] = upper[s];
+        next_lower[i] = lower[i];
+        next_upper[i] = upper[i];
         continue;
       }
       // The scheduler maximises each end separately: the lower end is the
@@ -86,7 +90,7 @@ HorizonProbability horizon_probability(const GameGraph& g, const std::vector<boo
         sum_upper = g.escape_mass(a);
         for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
           const Rational& p = g.probability(t);
-          const StateId u = g.targets[t];
+          const std::uint32_t u = position[g.targets[t]];
           if (sgn(lower[u]) != 0) {
             term = p * lower[u];
             sum_lower += term;
@@ -96,14 +100,14 @@ HorizonProbability horizon_probability(const GameGraph& g, const std::vector<boo
             sum_upper += term;
           }
         }
-        if (first || sum_lower > next_lower[s]) next_lower[s] = sum_lower;
-        if (first || sum_upper > next_upper[s]) next_upper[s] = sum_upper;
+        if (first || sum_lower > next_lower[i]) next_lower[i] = sum_lower;
+        if (first || sum_upper > next_upper[i]) next_upper[i] = sum_upper;
         first = false;
       }
     }
     lower.swap(next_lower);
     upper.swap(next_upper);
-    out.by_horizon.push_back({lower[g.initial], upper[g.initial]});
+    out.by_horizon.push_back({lower[0], upper[0]});
   }
   out.value = out.by_horizon.back();
   return out;

@@ -38,8 +38,10 @@ struct HorizonProbability {
 /// value of the whole game lies in the interval; both ends are equal when
 /// nothing escapes within the horizon.
 /// Preconditions: g.quantitative(); apart.size() == g.states().
-/// Cost: O(horizon x (states + transitions)) exact rational operations;
-/// memory four rationals per state, admitted through the installed
+/// Cost: O(horizon x (states + transitions)) exact rational operations
+/// over the states within `horizon` steps of g.initial only (a breadth-first
+/// pass finds them); memory four rationals per such state and 4 bytes per
+/// state, admitted through the installed
 /// StopSignal (algorithms/distribution.hpp), which the loops poll: a limit
 /// reached throws out of it.
 HorizonProbability horizon_probability(const GameGraph& g, const std::vector<bool>& apart, std::size_t horizon);

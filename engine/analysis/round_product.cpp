@@ -3,6 +3,7 @@
 #include "algorithms/distribution.hpp"
 
 #include <cassert>
+#include <map>
 #include <unordered_map>
 
 namespace ascat {
@@ -50,6 +51,7 @@ RoundProduct round_product(const GameGraph& g, const std::vector<bool>& apart, c
   };
   id_of(g.initial, 0);
   Rational ends;
+  std::map<Rational, std::uint32_t> round_ids{{Rational(0), 0}};
   // Breadth-first: product state i is expanded at step i, so its actions
   // are listed in id order, as the compressed rows need.
   for (std::size_t i = 0; i < p.base.size(); ++i) {
@@ -90,7 +92,12 @@ RoundProduct round_product(const GameGraph& g, const std::vector<bool>& apart, c
         h.action_escape.push_back(g.action_escape[a]);
         h.action_coins.push_back(g.action_coins[a]);
         h.target_begin.push_back(h.targets.size());
-        p.rounds.push_back(ends);
+        auto it = round_ids.find(ends);
+        if (it == round_ids.end()) {
+          it = round_ids.emplace(ends, static_cast<std::uint32_t>(p.round_values.size())).first;
+          p.round_values.push_back(ends);
+        }
+        p.rounds.push_back(it->second);
       }
     }
     h.action_begin.push_back(h.actions.size());

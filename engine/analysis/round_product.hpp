@@ -27,7 +27,10 @@ struct RoundProduct {
   GameGraph graph;
   std::vector<bool> apart;         ///< per product state
   std::vector<StateId> base;       ///< per product state: its game state
-  std::vector<Rational> rounds;    ///< per product action: the probability that its step ends a round
+  /// Per product action: the index in round_values of the probability that
+  /// its step ends a round (a table, as the graph keeps its coins).
+  std::vector<std::uint32_t> rounds;
+  std::vector<Rational> round_values{Rational(0)};
 };
 
 /// The product of `g` with the round memory.  `idle[s]` has bit k set when

@@ -125,7 +125,7 @@ AnalysisOutcome run_analysis(const AnalysisRequest& r) {
       }
       if (wants(r.measure, Measure::coins)) {
         phase = "coins";
-        out.coins = expected_cost(g, facts.apart, coin_costs(g));
+        out.coins = expected_cost(g, facts.apart, g.action_coins, g.values);
       }
       if (wants(r.measure, Measure::rounds)) {
         phase = "rounds";
@@ -141,13 +141,14 @@ AnalysisOutcome run_analysis(const AnalysisRequest& r) {
           // costs decides that, and whether the game is complete enough;
           // the product, up to 3^robots times larger, is built only when a
           // finite value is to be computed.
-          const ExpectedCost qualitative = expected_cost(g, facts.apart, std::vector<Rational>(g.actions.size()));
+          const ExpectedCost qualitative =
+              expected_cost(g, facts.apart, std::vector<std::uint32_t>(g.actions.size(), 0), {Rational(0)});
           if (qualitative.status != CostStatus::finite) {
             out.rounds = qualitative;
           } else {
             const RoundProduct p = round_product(g, facts.apart, facts.idle);
             out.round_states = p.graph.states();
-            out.rounds = expected_cost(p.graph, p.apart, p.rounds);
+            out.rounds = expected_cost(p.graph, p.apart, p.rounds, p.round_values);
           }
         }
       }
