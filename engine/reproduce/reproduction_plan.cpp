@@ -343,8 +343,10 @@ ReproductionPlan plan_reproduction(Effort effort) {
   path.algorithm = "dp09";
   path.args = {"search", "--algorithm", "dp09", "--start", "stacks:2,3", "--question", "new-multiplicity",
                "--max-states", std::to_string(plan.bounds.max_states), "--json", "--quiet"};
+  // The example's schedule takes a dozen steps; after it, dp09 under a
+  // random scheduler would only grow the configuration's coordinates.
   const Job example = complexity_simulation("dp09-new-multiplicity-example", {"--algorithm", "dp09"}, 5,
-                                            "new-multiplicity-example", plan.bounds.theorem_runs, 1000, "stacks:2,3");
+                                            "new-multiplicity-example", plan.bounds.theorem_runs, 40, "stacks:2,3");
   plan.introduction = {path, example};
   return plan;
 }
