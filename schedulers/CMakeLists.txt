@@ -6,5 +6,6 @@ add_library(ascat_schedulers rng.cpp scheduler.cpp proposal_kinds.cpp proposals.
             aim_at_robot.cpp
             overshoot_routine.cpp
             new_multiplicity_example.cpp
-            dissemination.cpp)
+            dissemination.cpp
+            two_part_line.cpp)
 target_link_libraries(ascat_schedulers PUBLIC ascat_algorithms)

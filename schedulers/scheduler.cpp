@@ -5,6 +5,7 @@
 #include "schedulers/dissemination.hpp"
 #include "schedulers/new_multiplicity_example.hpp"
 #include "schedulers/overshoot_routine.hpp"
+#include "schedulers/two_part_line.hpp"
 
 #include <vector>
 
@@ -135,7 +136,8 @@ const char* scheduler_names() {
          ", aim-at-robot"
          ", overshoot-routine"
          ", new-multiplicity-example"
-         ", dissemination";
+         ", dissemination"
+         ", two-part-line";
 }
 
 std::unique_ptr<Scheduler> make_async_random(const SchedulerOptions& o) { return std::make_unique<AsyncRandom>(o); }
@@ -153,6 +155,7 @@ std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const Schedul
   if (name == "overshoot-routine") return needs_algorithm(), make_overshoot_routine(o);
   if (name == "new-multiplicity-example") return needs_algorithm(), make_new_multiplicity_example(o);
   if (name == "dissemination") return needs_algorithm(), make_dissemination(o);
+  if (name == "two-part-line") return needs_algorithm(), make_two_part_line(o);
   throw InputError("unknown scheduler '" + excerpt(name) + "' (known: " + scheduler_names() + ")");
 }
 

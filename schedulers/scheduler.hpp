@@ -86,7 +86,7 @@ struct SchedulerOptions {
 
 /// `fsync`, `ssync`, `async-random`, `round-robin`, and the theorem
 /// schedulers (`aim-at-robot`, `overshoot-routine`, `new-multiplicity-example`,
-/// `dissemination`, ...: docs/simulation.md); throws InputError for another
+/// `dissemination`, `two-part-line`: docs/simulation.md); throws InputError for another
 /// name, or for a theorem scheduler without `o.algorithm`.
 std::unique_ptr<Scheduler> make_scheduler(const std::string& name, const SchedulerOptions& o);
 

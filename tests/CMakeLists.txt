@@ -51,6 +51,7 @@ ascat_test(schedulers/aim_at_robot_test.cpp)
 ascat_test(schedulers/overshoot_routine_test.cpp)
 ascat_test(schedulers/new_multiplicity_example_test.cpp)
 ascat_test(schedulers/dissemination_test.cpp)
+ascat_test(schedulers/two_part_line_test.cpp)
 
 ascat_test(engine/io/json_io_test.cpp)
 ascat_test(engine/io/start_test.cpp)

@@ -184,9 +184,10 @@ TEST(Scheduler, Names) {
   EXPECT_THROW(make_scheduler("centralized", {}), InputError);
   EXPECT_EQ(std::string(scheduler_names()),
             "fsync, ssync, async-random, round-robin, aim-at-robot, overshoot-routine, new-multiplicity-example, "
-            "dissemination");
+            "dissemination, two-part-line");
   const auto a = make_algorithm({"alg2", {}, 0});
-  for (const std::string name : {"aim-at-robot", "overshoot-routine", "new-multiplicity-example", "dissemination"}) {
+  for (const std::string name : {"aim-at-robot", "overshoot-routine", "new-multiplicity-example", "dissemination",
+                                 "two-part-line"}) {
     EXPECT_THROW(make_scheduler(name, {}), InputError) << name << " without the algorithm it reads";
     SchedulerOptions o;
     o.algorithm = a.get();
