@@ -25,7 +25,8 @@ po::options_description simulate_options() {
   add_model_options(d);
   d.add_options()
       ("scheduler", po::value<std::string>()->default_value("async-random"),
-       "fsync|ssync|async-random|round-robin|aim-at-robot|overshoot-routine|new-multiplicity-example|dissemination")
+       "fsync|ssync|async-random|round-robin|aim-at-robot|overshoot-routine|new-multiplicity-example|dissemination|"
+       "two-part-line")
       ("frames", po::value<std::string>()->default_value("random"), "frame family: identity|rotations|random")
       ("start", po::value<std::string>()->default_value("together"), "together|line|stacks:a,b,...|random|FILE.json")
       ("runs", po::value<std::size_t>()->default_value(1), "number of runs (seeds seed, seed+1, ...)")
