@@ -81,6 +81,14 @@ public:
     return part_ == 1 ? next_part1(c, m, rng) : next_part2(c, m);
   }
 
+  // The alternative the schedule planned for this compute (the scheduler's
+  // choice where the algorithm leaves one); async-random, once it plays,
+  // chooses at random.
+  std::size_t choose_alternative(const std::vector<Distribution>& alts, Rng& rng) override {
+    if (fallback_ && async_) return async_->choose_alternative(alts, rng);
+    return planned_ < alts.size() ? planned_ : 0;
+  }
+
   void observe(const Step& step, const Outcome* drawn, const Configuration& after) override {
     const bool now = has_collision(after);
     meetings_ += now && !collision_;
@@ -110,8 +118,39 @@ private:
     return occupied_locations(c).size() == 2;
   }
 
-  Distribution dist(const Configuration& c, const Model& m, int k, const Frame& f) const {
-    return distribution_of(*o_.algorithm, c, m, k, f, o_.expansion);
+  /// Robot k's alternatives (one distribution for most algorithms; the
+  /// scheduler picks one, choose_alternative()).
+  std::vector<Distribution> alts(const Configuration& c, const Model& m, int k, const Frame& f) const {
+    return o_.algorithm->alternatives(view_of(c, m, k, f), o_.expansion);
+  }
+
+  /// A compute of robot k in `f`, drawing from alternative `alt`.
+  Step compute(int k, const Frame& f, std::size_t alt = 0) {
+    planned_ = alt;
+    return LookCompute{k, f};
+  }
+
+  /// The probability that robot k, at p, moves strictly toward `target`
+  /// (global), plus the residual mass.
+  static Rational mass_toward(const Distribution& d, const Point& p, const Frame& f, const Point& target) {
+    Rational s = d.residual;
+    for (const auto& [q, g] : global_outcomes(d, p, f)) if (g != p && side(p, g) == side(p, target)) s += q;
+    return s;
+  }
+
+  /// The alternative of robot k (identity frame) with the most (or, with
+  /// `least`, the least) mass toward `target`; the first of equals.
+  std::size_t alternative_toward(const Configuration& c, const Model& m, int k, const Point& target,
+                                 bool least = false) const {
+    const auto as = alts(c, m, k, Frame::identity());
+    const Point& p = c[static_cast<std::size_t>(k)].l;
+    std::size_t best = 0;
+    Rational best_mass = mass_toward(as[0], p, Frame::identity(), target);
+    for (std::size_t i = 1; i < as.size(); ++i) {
+      const Rational w = mass_toward(as[i], p, Frame::identity(), target);
+      if (least ? w < best_mass : w > best_mass) best = i, best_mass = w;
+    }
+    return best;
   }
 
   // ---- Part 1 -------------------------------------------------------------
@@ -124,13 +163,13 @@ private:
     c1_ = 3 - a1_ - b1_;
     const Point& s = c[static_cast<std::size_t>(b1_)].l;
     dir_ = side(c[static_cast<std::size_t>(a1_)].l, s);
-    // The proof's case: no mass toward A, in any frame; the identity, the
-    // mirror and a scale stand for "any".
-    for (const Rational& z : {Rational(1), Rational(-1), Rational(2)}) {
-      const Distribution d = dist(c, m, b1_, frame_z(z));
-      bool toward = sgn(d.residual) > 0;
-      for (const auto& [p, g] : global_outcomes(d, s, frame_z(z))) toward = toward || side(s, g) == -dir_;
-      if (toward) part1_inapplicable_ = fallback_ = true;
+    // The proof's case: no mass toward A, in the frames of the schedule (the
+    // identity); an alternative without any, when the algorithm leaves the
+    // choice to the scheduler.
+    const std::size_t alt = alternative_toward(c, m, b1_, c[static_cast<std::size_t>(a1_)].l, true);
+    if (sgn(mass_toward(alts(c, m, b1_, Frame::identity())[alt], s, Frame::identity(),
+                        c[static_cast<std::size_t>(a1_)].l)) > 0) {
+      part1_inapplicable_ = fallback_ = true;
     }
   }
 
@@ -145,10 +184,12 @@ private:
       if (b.idle() || cc.idle()) {
         if (a_owed_) {
           a_owed_ = false;
-          return LookCompute{a1_, Frame::identity()};
+          // A keeps to its side as far as the algorithm lets it.
+          return compute(a1_, Frame::identity(), alternative_toward(c, m, a1_, b.l, true));
         }
         ++attempts_;
-        return LookCompute{b.idle() ? b1_ : c1_, Frame::identity()};
+        const int k = b.idle() ? b1_ : c1_;
+        return compute(k, Frame::identity(), alternative_toward(c, m, k, a.l, true));
       }
       // Both decided: the nearer destination leads (B on a tie).
       const Rational db = abs(b.d.x - b.l.x), dc = abs(cc.d.x - cc.l.x);
@@ -197,7 +238,7 @@ private:
       return begin(c, m);
     }
     sep_turn_ = 1 - sep_turn_;
-    return LookCompute{sep_turn_, Frame::identity()};
+    return compute(sep_turn_, Frame::identity());
   }
 
   Step begin(const Configuration& c, const Model& m) {
@@ -208,46 +249,51 @@ private:
     }
     if (b_owed_) {
       b_owed_ = false;
-      return LookCompute{kB, Frame::identity()};
+      return compute(kB, Frame::identity(), alternative_toward(c, m, kB, c[kA].l));
     }
     const Point& a = c[kA].l;
     const Point& b = c[kB].l;
-    const bool invariant = same_outcomes(global_outcomes(dist(c, m, kB, frame_z(Rational(1))), b, frame_z(Rational(1))),
-                                         global_outcomes(dist(c, m, kB, frame_z(Rational(2))), b, frame_z(Rational(2))));
+    const auto one = alts(c, m, kB, frame_z(Rational(1))), two = alts(c, m, kB, frame_z(Rational(2)));
+    bool invariant = one.size() == two.size();
+    for (std::size_t i = 0; invariant && i < one.size(); ++i) {
+      invariant = same_outcomes(global_outcomes(one[i], b, frame_z(Rational(1))),
+                                global_outcomes(two[i], b, frame_z(Rational(2))));
+    }
     ++attempts_;
     if (invariant) {
       state_ = State::a_computed;
-      return LookCompute{kA, Frame::identity()};
+      return compute(kA, Frame::identity(), alternative_toward(c, m, kA, b));
     }
     // A rule of absolute distances: aim B at A; A computes every few aims.
     if (a_owed_) {
       a_owed_ = false;
-      return LookCompute{kA, Frame::identity()};
+      return compute(kA, Frame::identity());
     }
     if (++aims_ % kAimsPerTurnOfA == 0) a_owed_ = true;
     if (const auto f = coincidence(c, m, b, a)) {
       aimer_ = kB;
       aim_ = a;
-      return LookCompute{kB, *f};
+      return compute(kB, f->first, f->second);
     }
-    return LookCompute{kB, Frame::identity()};
+    return compute(kB, Frame::identity(), alternative_toward(c, m, kB, a));
   }
 
-  /// A frame of B in which one of its outcomes is `t` exactly (global), of
-  /// largest probability among those found.
-  std::optional<Frame> coincidence(const Configuration& c, const Model& m, const Point& p, const Point& t) const {
+  /// A frame of B and an alternative in which one of its outcomes is `t`
+  /// exactly (global), of largest probability among those found.
+  std::optional<std::pair<Frame, std::size_t>> coincidence(const Configuration& c, const Model& m, const Point& p,
+                                                           const Point& t) const {
     std::vector<Rational> tried, round{Rational(1)};
-    std::optional<Frame> best;
+    std::optional<std::pair<Frame, std::size_t>> best;
     Rational best_p(0);
     for (std::size_t r = 0; r < kFrameRounds && !round.empty(); ++r) {
       std::vector<Rational> next;
       for (const Rational& z : round) {
         tried.push_back(z);
-        const Distribution d = dist(c, m, kB, frame_z(z));
-        for (const Outcome& o : d.outcomes) {
+        const auto as = alts(c, m, kB, frame_z(z));
+        for (std::size_t i = 0; i < as.size(); ++i) for (const Outcome& o : as[i].outcomes) {
           if (sgn(o.probability) <= 0 || o.destination.is_zero()) continue;
           if (to_global(frame_z(z), p, o.destination) == t) {
-            if (o.probability > best_p) best_p = o.probability, best = frame_z(z);
+            if (o.probability > best_p) best_p = o.probability, best = std::make_pair(frame_z(z), i);
             continue;
           }
           if (sgn(o.destination.y) != 0) continue;
@@ -293,13 +339,14 @@ private:
     }
     if (const auto x = window_point(c, m)) {
       state_ = State::final_compute;
-      return MoveStep{kA, *x, Interrupt::no};
+      final_alt_ = x->second;
+      return MoveStep{kA, x->first, Interrupt::no};
     }
     if (++walk_ > kMaxWalk) {
       state_ = State::begin;
       return full_move(c, kA);
     }
-    return LookCompute{kB, Frame::identity()};
+    return compute(kB, Frame::identity(), alternative_toward(c, m, kB, a.l));
   }
 
   /// A stopped at x: B computes.  Then (window()) B moves all the way: on
@@ -308,37 +355,47 @@ private:
     state_ = State::window;
     aimer_ = kB;
     aim_ = c[kA].d;
-    return LookCompute{kB, Frame::identity()};
+    return compute(kB, Frame::identity(), final_alt_);
   }
 
-  /// A point x of ]A's location, t_A] from which B, idle at y, has an
-  /// outcome with destination t_A exactly (the one of largest probability
-  /// among the candidates), or none.
-  std::optional<Point> window_point(const Configuration& c, const Model& m) const {
+  /// A point x of ]A's location, t_A] and an alternative from which B, idle
+  /// at y, has an outcome with destination t_A exactly (the one of largest
+  /// probability among the candidates), or none.
+  std::optional<std::pair<Point, std::size_t>> window_point(const Configuration& c, const Model& m) const {
     const Point p = c[kA].l, t = c[kA].d, y = c[kB].l;
     auto at = [&](const Point& x) {
       Configuration h = c;
       h[kA].l = x;
-      return global_outcomes(dist(h, m, kB, Frame::identity()), y, Frame::identity());
+      std::vector<std::vector<std::pair<Rational, Point>>> out;
+      for (const Distribution& d : alts(h, m, kB, Frame::identity())) {
+        out.push_back(global_outcomes(d, y, Frame::identity()));
+      }
+      return out;
     };
     const Point x1 = t, x2 = Rational(1, 2) * (p + t);
     std::vector<Point> candidates{x1};
     const auto g1 = at(x1), g2 = at(x2);
     // For a rule whose destination is affine in A's location, pair the
-    // outcomes at x1 and x2 and solve for the point that sends one to t.
-    for (const auto& [p1, d1] : g1) {
-      for (const auto& [p2, d2] : g2) {
-        if (d1.x == d2.x) continue;
-        candidates.emplace_back(x1.x + (t.x - d1.x) * (x2.x - x1.x) / (d2.x - d1.x), Rational(0));
+    // outcomes at x1 and x2 (of one alternative) and solve for the point that
+    // sends one to t.
+    for (std::size_t i = 0; i < g1.size() && i < g2.size(); ++i) {
+      for (const auto& [p1, d1] : g1[i]) {
+        for (const auto& [p2, d2] : g2[i]) {
+          if (d1.x == d2.x) continue;
+          candidates.emplace_back(x1.x + (t.x - d1.x) * (x2.x - x1.x) / (d2.x - d1.x), Rational(0));
+        }
       }
     }
-    std::optional<Point> best;
+    std::optional<std::pair<Point, std::size_t>> best;
     Rational best_p(0);
     const int s = side(p, t);
     for (const Point& x : candidates) {
       if (side(p, x) != s || side(x, t) == -s || x == y) continue;
-      for (const auto& [q, d] : at(x)) {
-        if (d == t && q > best_p) best_p = q, best = x;
+      const auto g = at(x);
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        for (const auto& [q, d] : g[i]) {
+          if (d == t && q > best_p) best_p = q, best = std::make_pair(x, i);
+        }
       }
     }
     return best;
@@ -355,10 +412,12 @@ private:
   // Part 2.
   State state_ = State::begin;
   bool b_owed_ = false;
+  std::size_t final_alt_ = 0;
   int sep_turn_ = 1;
   std::size_t aims_ = 0, walk_ = 0;
   // The aimed compute: its robot and global destination.
   int aimer_ = -1;
+  std::size_t planned_ = 0;  ///< the alternative of the next compute
   std::optional<Point> aim_;
   std::size_t meetings_ = 0, attempts_ = 0, hits_ = 0;
 };

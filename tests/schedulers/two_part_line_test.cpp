@@ -40,6 +40,11 @@ TEST(TwoPartLine, AFractionRuleMeetsAgainInEveryRun) {
   // The proof's window: A held on its way toward B, B walks until one last
   // compute, with A stopped at the right point, sends it onto A's destination.
   expect_every_run_meets_again(nearest_runs({}));  // fraction 1/3, toward 1/2, away 1/2
+  for (const RunResult& r : test::play_runs(nearest_runs({}))) {
+    // B's last compute drew the point the schedule solved for (a walk of B
+    // can also land on A's destination itself, which is no hit).
+    EXPECT_GE(test::figure(r, "hits"), 1) << "seed " << r.seed;
+  }
 }
 
 TEST(TwoPartLine, AnotherFractionAndBiasedProbabilities) {
