@@ -12,8 +12,8 @@
 /// stopped exactly on it, keeping its destination (a rigid stop); the
 /// leader computes again until it decides to move, and so on (on equal
 /// destinations both arrive).  B and C share a location after every round.
-/// When a stacked robot gives positive probability to moving toward A, the
-/// part does not apply (figure `part1_inapplicable`) and the scheduler plays
+/// When a stacked robot gives positive probability to moving toward A (in
+/// the identity frame, the schedule's, at the start), the part does not apply (figure `part1_inapplicable`) and the scheduler plays
 /// `async-random`; the same when a drawn move breaks the premise later.
 ///
 /// Part 2, two robots A (robot 0) and B (robot 1), from a configuration
@@ -34,7 +34,12 @@
 ///    its move and the schedule starts again (after 64 fruitless moves of B
 ///    too).
 /// After a meeting the robots on the shared location compute in turn (the
-/// algorithm separates them) and the schedule starts again.  Fairness: A
+/// algorithm separates them) and the schedule starts again.  Where the
+/// algorithm leaves a choice among alternatives (dp09), the scheduler picks
+/// the one its schedule needs: the most mass toward the other robot for A's
+/// compute and B's walk, the one that reaches the aimed point for the aimed
+/// computes, no mass toward A for part 1's stacked robots (the first
+/// otherwise).  Fairness: A
 /// computes every second aimed compute of B, and B computes after every
 /// attempt in which A did not decide to move toward it.  Every frame but the
 /// aiming one is the identity.  The run does not stop at APART.
