@@ -83,7 +83,7 @@ std::unique_ptr<Algorithm> build_table(const AlgorithmSpec& spec) {
 }  // namespace
 
 AlgorithmEntry table_entry() {
-  return {"table", "blind robot given by a finite distribution (Theorem 7)",
+  return {"table", "blind robot given by a finite distribution (Theorem 10)",
           "blind (+ weak-local if present)", "2 (1 with real outcomes)",
           {{"outcomes", "\"p:x,y;p:x,y;...\"", {}, std::nullopt, "a distribution"}},
           build_table};

@@ -3,7 +3,7 @@
 /// A blind algorithm given by a finite distribution (`--outcomes
 /// "1/2:0,0;1/2:1,0"`).  With weak local multiplicity in the model a robot
 /// alone stays; without, it always draws from the table (the robots of
-/// Theorem 7).
+/// Theorem 10).
 
 #include "algorithms/algorithm.hpp"
 

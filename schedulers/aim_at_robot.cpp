@@ -19,7 +19,7 @@ public:
 
   void check(const Configuration& start, const Model& m) const override {
     if (m.sees() || m.weak_local()) {
-      unmet_hypothesis(name(), "blind robots without multiplicity detection (Theorem 7's setting: "
+      unmet_hypothesis(name(), "blind robots without multiplicity detection (Theorem 10's setting: "
                                "--vision no --multiplicity none)");
     }
     if (start.size() < 2) unmet_hypothesis(name(), "at least 2 robots (a hunter and a target)");

@@ -1,6 +1,6 @@
 #pragma once
 /// \file aim_at_robot.hpp
-/// `aim-at-robot`: the adversary of Theorem 7 (blind robots without
+/// `aim-at-robot`: the adversary of Theorem 10 (blind robots without
 /// multiplicity detection cannot scatter, in the line or the plane).
 ///
 /// Robot 1, the hunter, computes in a *coincidence frame*: z = (t - p)/u for

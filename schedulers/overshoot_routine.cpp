@@ -56,9 +56,9 @@ public:
 
   void check(const Configuration& start, const Model& m) const override {
     if (m.dimension != 1 || m.sees()) {
-      unmet_hypothesis(name(), "blind robots on the line (Theorem 5's setting: --dimension 1 --vision no)");
+      unmet_hypothesis(name(), "blind robots on the line (Theorem 8's setting: --dimension 1 --vision no)");
     }
-    if (start.size() != 3) unmet_hypothesis(name(), "exactly 3 robots (routine(i) of Theorem 5's proof)");
+    if (start.size() != 3) unmet_hypothesis(name(), "exactly 3 robots (routine(i) of Theorem 8's proof)");
     if (!roles_of(start, -1)) {
       unmet_hypothesis(name(), "a start where exactly two robots share a location, one of them idle and the other "
                                "not moving toward the third (e.g. --start stacks:1,2)");

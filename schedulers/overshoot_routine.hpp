@@ -1,6 +1,6 @@
 #pragma once
 /// \file overshoot_routine.hpp
-/// `overshoot-routine`: the adversary of Theorem 5 (blind robots cannot
+/// `overshoot-routine`: the adversary of Theorem 8 (blind robots cannot
 /// scatter on the line with rigid moves, even with weak local multiplicity).
 ///
 /// Three robots; two of them, p and q, share a location, p is idle, q is idle

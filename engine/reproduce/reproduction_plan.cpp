@@ -48,16 +48,18 @@ ReproductionBounds reproduction_bounds(Effort e) {
       b.lower_bound_robots = {4, 8, 16};
       break;
     case Effort::standard:
+      // Under 10 minutes on 2 cores: the searches of vision algorithms
+      // (the exact path) and the theorem schedulers' long runs set the pace.
       b.search_robots = {2, 3, 4};
-      b.max_states = 300000;
+      b.max_states = 100000;
       b.max_states_two = 2000000;
       b.simulation_robots = {3, 5};
       b.runs = 200;
       b.max_steps = 1000000;
       b.family_limit = 0;
-      b.theorem_runs = 500;
-      b.horizons = {100, 1000, 10000};
-      b.theorem_members = 6;
+      b.theorem_runs = 200;
+      b.horizons = {100, 1000};
+      b.theorem_members = 3;
       b.complexity_robots = {2, 3, 4, 5};
       b.lower_bound_robots = {4, 8, 16, 32, 64};
       break;
@@ -109,13 +111,17 @@ public:
   CellPlanner(const Table1Cell& cell, const ReproductionBounds& b) : cell_(cell), b_(b) { plan_.cell = cell; }
 
   /// A search of the scatter question, certificate to cells/ID/NAME.json.
+  /// `two_robot_bound`: a search of 2 robots may store max_states_two
+  /// states (the paper's algorithms, whose 2-robot games are often finite);
+  /// the families' searches keep max_states, since most of their members
+  /// fall within a few thousand states and the others would only run long.
   Job search(const std::string& name, const Args& algorithm, int robots, const std::string& start,
-             const Args& extra = {}) const {
+             const Args& extra = {}, bool two_robot_bound = true) const {
     Job j;
     j.name = name;
     j.algorithm = describe_member(algorithm);
     j.witness = "cells/" + cell_.id() + "/" + name + ".json";
-    const std::size_t max_states = robots <= 2 ? b_.max_states_two : b_.max_states;
+    const std::size_t max_states = robots <= 2 && two_robot_bound ? b_.max_states_two : b_.max_states;
     j.args = Args{"search"} + algorithm + cell_.model_options() + extra +
              Args{"--robots", std::to_string(robots), "--start", start, "--max-states", std::to_string(max_states),
                   "--json", "--quiet", "--witness", j.witness};
@@ -173,8 +179,8 @@ public:
     std::vector<Job> jobs;
     for (std::size_t i = 0; i < members.size(); ++i) {
       const std::string name = prefix + std::to_string(i + 1) + "-";
-      jobs.push_back(search(name + std::to_string(robots), members[i], robots, start));
-      if (robots == 2) jobs.back().if_none.push_back(search(name + "3", members[i], 3, start));
+      jobs.push_back(search(name + std::to_string(robots), members[i], robots, start, {}, false));
+      if (robots == 2) jobs.back().if_none.push_back(search(name + "3", members[i], 3, start, {}, false));
     }
     add(kind, title, std::move(jobs));
   }

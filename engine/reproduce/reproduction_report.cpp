@@ -122,19 +122,19 @@ Json simulation_object(const Job& job, const JobOutcome& o) {
 }
 
 /// A theorem scheduler's run supports the impossibility when its figure is
-/// positive beyond chance: the 95 % interval of the unscattered fraction
-/// excludes 0, or every run brought two robots together again after a
-/// scattered configuration (`met_again`, `meetings`: the figures of the
-/// schedulers that play on after APART).
+/// positive beyond chance.  The schedulers that play on after APART
+/// report whether each run brought two robots together again after a
+/// scattered configuration (`met_again`): every run must have.  The
+/// others stop at APART, and the 95 % interval of the fraction of runs not
+/// scattered after H steps must exclude 0.  (For the first kind a run ends
+/// wherever H falls, often with a robot still moving, so its unscattered
+/// fraction says little.)
 bool supports(const Json& m) {
-  if (m.contains("ci95") && m["ci95"].is_array() && m["ci95"].size() == 2 && m["ci95"][0].get<double>() > 0) return true;
-  if (m.contains("figures")) {
-    for (const char* name : {"met_again", "meetings"}) {
-      const Json& f = m["figures"];
-      if (f.contains(name) && f[name].is_object() && f[name].value("min", 0.0) >= 1) return true;
-    }
+  if (m.contains("figures") && m["figures"].contains("met_again")) {
+    const Json& f = m["figures"]["met_again"];
+    return f.is_object() && f.value("min", 0.0) >= 1;
   }
-  return false;
+  return m.contains("ci95") && m["ci95"].is_array() && m["ci95"].size() == 2 && m["ci95"][0].get<double>() > 0;
 }
 
 Json theorem_object(const Job& job, const JobOutcome& o) {

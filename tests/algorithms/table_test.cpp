@@ -52,7 +52,7 @@ TEST(Table, WithAndWithoutTheWeakBit) {
   EXPECT_EQ(alone.outcomes[0].probability, 1);
   // Bit says others here: draw.
   EXPECT_EQ(a->distribution(view(true)).outcomes.size(), 2u);
-  // No bit in the model (Theorem 7's robots): always draw.
+  // No bit in the model (Theorem 10's robots): always draw.
   const Distribution blind = a->distribution(view(std::nullopt));
   ASSERT_EQ(blind.outcomes.size(), 2u);
   EXPECT_EQ(blind.outcomes[0].destination, pt(1, 0));

@@ -156,7 +156,7 @@ TEST(SearchCli, PeriodicOneDirectionTwoRobotsCounterexample) {
   expect_valid(w, cmd);
 }
 
-// Theorem 7: a table algorithm {1/2: stay, 1/2: local 1} without
+// Theorem 10: a table algorithm {1/2: stay, 1/2: local 1} without
 // multiplicity detection, from two robots on a line, does not scatter.
 TEST(SearchCli, TableAlgorithmTheorem7Counterexample) {
   const std::string w = temp_path("table.json");
@@ -418,7 +418,7 @@ TEST(SearchCli, MinMoveWithTableAlgorithm) {
 // 13: the safe-zone question.
 
 TEST(SearchCli, SafeZoneQuestion) {
-  // Theorem 7: APART is not safe for the table algorithm.
+  // Theorem 10: APART is not safe for the table algorithm.
   const std::string table = kTable + " --question safe-zone";
   Json j = search_json(table);
   EXPECT_EQ(j.at("verdict"), "counterexample");

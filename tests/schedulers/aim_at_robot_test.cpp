@@ -1,4 +1,4 @@
-// aim-at-robot (Theorem 7): from a scattered configuration, blind robots
+// aim-at-robot (Theorem 10): from a scattered configuration, blind robots
 // without multiplicity detection meet again, in every run, repeatedly.
 #include "schedulers/aim_at_robot.hpp"
 

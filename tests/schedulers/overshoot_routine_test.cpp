@@ -1,4 +1,4 @@
-// overshoot-routine (Theorem 5): blind robots on the line stay unscattered
+// overshoot-routine (Theorem 8): blind robots on the line stay unscattered
 // with probability bounded away from 0, however long the run.
 #include "schedulers/overshoot_routine.hpp"
 

@@ -130,6 +130,13 @@ TEST(CellReport, ATheoremFigureDefeatsTheCandidateItRanAgainst) {
   EXPECT_TRUE(c["evidence"][1]["supports"].get<bool>());
   sim.out = R"({"runs":100,"max_steps":500,"not_scattered":0,"not_scattered_fraction":{"value":0,"ci95":[0,0.04]},"figures":{}})";
   EXPECT_EQ(cell_report(p, {{search_output("none-incomplete")}, {sim}})["tool"], "open");
+  // A scheduler that plays on after APART is judged by met_again alone.
+  sim.out = R"({"runs":100,"max_steps":500,"not_scattered":90,"not_scattered_fraction":{"value":0.9,"ci95":[0.8,0.95]},)"
+            R"("figures":{"met_again":{"total":4,"mean":0.04,"min":0,"max":1}}})";
+  EXPECT_EQ(cell_report(p, {{search_output("none-incomplete")}, {sim}})["tool"], "open");
+  sim.out = R"({"runs":100,"max_steps":500,"not_scattered":0,"not_scattered_fraction":{"value":0,"ci95":[0,0.04]},)"
+            R"("figures":{"met_again":{"total":100,"mean":1,"min":1,"max":1}}})";
+  EXPECT_EQ(cell_report(p, {{search_output("none-incomplete")}, {sim}})["tool"], "KO");
 }
 
 TEST(CellReport, AnOpenCellStaysOpenWithACertificate) {

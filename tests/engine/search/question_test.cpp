@@ -101,7 +101,7 @@ TEST(AddingAQuestion, GatheringRunsAsTheRecipeRegistersIt) {
   EXPECT_EQ(registry.names_text(), "scatter, safe-zone, new-multiplicity or gathering");
   EXPECT_TRUE(q->path_question());
 
-  // Theorem 7's table robot without multiplicity detection: two robots on
+  // Theorem 10's table robot without multiplicity detection: two robots on
   // the line meet (with two robots, meeting is gathering), and the path
   // says how.
   const AlgorithmSpec table{"table", {{"outcomes", "1/2:0,0;1/2:1,0"}}, 2};
