@@ -3,7 +3,7 @@
 /// What `ascat reproduce` runs: for every cell of Table 1, the evidence to
 /// gather and the `ascat` commands that gather it; then the complexity
 /// experiments.  A plan is data: the command layer runs its jobs (in
-/// parallel, each an `ascat` process) and cell_report.hpp turns their
+/// parallel, each an `ascat` process) and reproduction_report.hpp turns their
 /// outputs into the table.  Every command is one a reader can run again.
 
 #include "engine/reproduce/table1.hpp"
