@@ -3,7 +3,8 @@
 # (the immutable game graph and its end components) → explore (store,
 # successor generators, builder) → certificate (writer, reader, checker) →
 # search (questions, the fewest-robots strategy); io → reproduce (the plan and
-# the report of `ascat reproduce`, which runs `ascat` commands).  The questions are those of
+# the report of `ascat reproduce`, which runs `ascat` commands); search → conjecture (the
+# trap sets of the conjecture of Section 4).  The questions are those of
 # search/questions.def.
 include(registered_names)
 ascat_registered_names(question_names search/questions.def ASCAT_QUESTION)
@@ -23,7 +24,8 @@ add_library(ascat_engine
   search/question.cpp search/question_registry.cpp search/search.cpp search/robot_subsets.cpp search/game_analysis.cpp
   ${question_sources}
   reproduce/table1.cpp reproduce/candidate_families.cpp reproduce/reproduction_plan.cpp
-  reproduce/reproduction_report.cpp reproduce/least_squares_fit.cpp)
+  reproduce/reproduction_report.cpp reproduce/least_squares_fit.cpp
+  conjecture/trap_set.cpp)
 target_link_libraries(ascat_engine PUBLIC ascat_schedulers nlohmann_json::nlohmann_json Threads::Threads)
 # Only the numeric part of the expected costs uses Eigen (header-only): its
 # include directory is given to that file alone.

@@ -81,6 +81,8 @@ ascat_test(engine/reproduce/reproduction_plan_test.cpp)
 ascat_test(engine/reproduce/reproduction_report_test.cpp)
 ascat_test(engine/reproduce/least_squares_fit_test.cpp)
 
+ascat_test(engine/conjecture/trap_set_test.cpp)
+
 ascat_test(cli/verify_cli_test.cpp)
 ascat_test(cli/limits_cli_test.cpp)
 ascat_test(cli/cli_test.cpp)
