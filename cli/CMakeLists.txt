@@ -3,6 +3,7 @@ add_executable(ascat main.cpp common_options.cpp game_options.cpp algorithms_com
   verify_command.cpp
   reproduce_command.cpp job_runner.cpp
   analyze_command.cpp
+  trapset_command.cpp
   # COMMAND SOURCES
 )
 target_link_libraries(ascat PRIVATE ascat_engine Boost::program_options)
