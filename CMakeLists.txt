@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 # libFuzzer coverage instrumentation; the harnesses of tests/fuzz then link
 # libFuzzer instead of their replay driver.
 option(ASCAT_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(ASCAT_MPI "the conjecture sweep under mpirun (Boost.MPI over Open MPI)" ON)
 option(ASCAT_FUZZ "build the tests/fuzz harnesses with libFuzzer (clang++ only)" OFF)
 if(ASCAT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

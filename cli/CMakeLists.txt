@@ -4,6 +4,16 @@ add_executable(ascat main.cpp common_options.cpp game_options.cpp algorithms_com
   reproduce_command.cpp job_runner.cpp
   analyze_command.cpp
   trapset_command.cpp
+  conjecture_command.cpp conjecture_mpi.cpp
   # COMMAND SOURCES
 )
 target_link_libraries(ascat PRIVATE ascat_engine Boost::program_options)
+# The conjecture sweep across machines (mpirun) is an optional feature: the
+# install script brings Boost.MPI and Open MPI, and -DASCAT_MPI=OFF builds
+# without them (the sweep then runs on one machine only).
+if(ASCAT_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(Boost 1.71 REQUIRED COMPONENTS mpi serialization)
+  set_source_files_properties(conjecture_mpi.cpp PROPERTIES COMPILE_DEFINITIONS ASCAT_WITH_MPI=1)
+  target_link_libraries(ascat PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
+endif()

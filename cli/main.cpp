@@ -23,6 +23,7 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
       {"analyze", {ascat::cli::run_analyze, "quantitative answers on the explored game: probabilities, expected coins and rounds"}},
       {"reproduce", {ascat::cli::run_reproduce, "reproduce the paper's Table 1, its theorems' schedulers and complexity results"}},
       {"trapset", {ascat::cli::run_trapset, "the complete search for a trap set of a periodic u sequence (the conjecture of Section 4)"}},
+      {"conjecture", {ascat::cli::run_conjecture, "test the conjecture on u sequences: trap sets and game searches, one or a sweep"}},
       // COMMAND TABLE
   };
   return c;

@@ -25,7 +25,7 @@ add_library(ascat_engine
   ${question_sources}
   reproduce/table1.cpp reproduce/candidate_families.cpp reproduce/reproduction_plan.cpp
   reproduce/reproduction_report.cpp reproduce/least_squares_fit.cpp
-  conjecture/trap_set.cpp)
+  conjecture/trap_set.cpp conjecture/sequence_families.cpp conjecture/sweep_item.cpp conjecture/sweep_journal.cpp conjecture/sweep_report.cpp)
 target_link_libraries(ascat_engine PUBLIC ascat_schedulers nlohmann_json::nlohmann_json Threads::Threads)
 # Only the numeric part of the expected costs uses Eigen (header-only): its
 # include directory is given to that file alone.

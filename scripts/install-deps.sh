@@ -15,6 +15,7 @@ packages=(
   libboost-graph-dev libboost-program-options-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   nlohmann-json3-dev
+  libboost-mpi-dev libopenmpi-dev openmpi-bin
 )
 for group in "$@"; do
   case "$group" in

@@ -7,7 +7,8 @@ function(ascat_test path)
   add_executable(${target} ${path})
   target_link_libraries(${target} PRIVATE ascat_engine Boost::graph GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
-    ASCAT_BINARY="$<TARGET_FILE:ascat>" ASCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    ASCAT_BINARY="$<TARGET_FILE:ascat>" ASCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ASCAT_MPI_BUILT=$<BOOL:${ASCAT_MPI}>)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -82,6 +83,9 @@ ascat_test(engine/reproduce/reproduction_report_test.cpp)
 ascat_test(engine/reproduce/least_squares_fit_test.cpp)
 
 ascat_test(engine/conjecture/trap_set_test.cpp)
+ascat_test(engine/conjecture/sequence_families_test.cpp)
+ascat_test(engine/conjecture/sweep_item_test.cpp)
+ascat_test(engine/conjecture/sweep_report_test.cpp)
 
 ascat_test(cli/verify_cli_test.cpp)
 ascat_test(cli/limits_cli_test.cpp)
@@ -93,3 +97,4 @@ ascat_test(cli/simulate_json_cli_test.cpp)
 ascat_test(cli/analyze_cli_test.cpp)
 ascat_test(cli/reproduce_cli_test.cpp)
 ascat_test(cli/trapset_cli_test.cpp)
+ascat_test(cli/conjecture_cli_test.cpp)
