@@ -50,6 +50,8 @@ po::options_description conjecture_options() {
       ("robots", po::value<int>()->default_value(4), "game searches for n = 2 .. this many robots")
       ("max-states", po::value<std::size_t>()->default_value(50000), "states of each game search")
       ("max-size", po::value<std::size_t>()->default_value(6), "trap sets searched up to this many points")
+      ("proposals", po::value<std::string>()->default_value("basic"), "the scheduler's proposals in the game searches: "
+                                                                      "basic|extended")
       ("out", po::value<std::string>()->default_value("conjecture"), "the sweep's directory (created if missing)")
       ("jobs", po::value<std::size_t>(), "sequences run at a time (default: the number of cores; one per rank "
                                           "under mpirun)")
@@ -69,6 +71,11 @@ SweepBounds bounds_of(const po::variables_map& vm) {
   }
   b.max_states = unsigned_option(vm, "max-states", 1, std::size_t{1} << 32);
   b.max_size = unsigned_option(vm, "max-size", 1, 10);
+  try {
+    b.proposals = parse_proposal_set(vm["proposals"].as<std::string>());
+  } catch (const InputError& e) {
+    throw InputError(std::string("--proposals: ") + e.what());
+  }
   return b;
 }
 
@@ -115,14 +122,14 @@ void check_combination(const po::variables_map& vm) {
   const bool resume = vm.count("resume") > 0;
   const char* inputs[] = {"family", "generate"};
   if (one) {
-    for (const char* o : {"family", "generate", "out", "jobs", "resume"}) {
+    for (const char* o : {"family", "generate", "seed", "out", "jobs", "resume"}) {
       if (given(vm, o)) throw InputError(std::string("--u runs one sequence here; --") + o + " belongs to a sweep");
     }
     return;
   }
   if (given(vm, "json")) throw InputError("--json prints the record of one sequence: it needs --u");
   if (resume) {
-    for (const char* o : {"family", "generate", "seed", "robots", "max-states", "max-size"}) {
+    for (const char* o : {"family", "generate", "seed", "robots", "max-states", "max-size", "proposals"}) {
       if (given(vm, o)) {
         throw InputError(std::string("--resume continues the sweep in --out with its own sequences and bounds; --") + o +
                          " cannot be given");
@@ -221,7 +228,7 @@ int run_sweep_here(const SweepJournal& journal, const SweepDefinition& d, SweepR
       ProcessRun p;
       p.args = {"conjecture", "--u", d.sequences[id].spec, "--robots", std::to_string(b.robots),
                 "--max-states", std::to_string(b.max_states), "--max-size", std::to_string(b.max_size),
-                "--json", "--quiet"};
+                "--proposals", to_string(b.proposals), "--json", "--quiet"};
       run(p);
       if (!p.ran || p.status == kExitInterrupted) return;  // not done: --resume runs it again
       try {

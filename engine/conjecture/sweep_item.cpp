@@ -33,7 +33,7 @@ SweepClass parse_sweep_class(const std::string& s) {
 std::string sweep_search_command(const std::string& spec, const SweepSearch& s, const SweepBounds& bounds) {
   const std::string start = s.start == SweepStart::together ? "together" : "trap-start.json";
   return "ascat search --algorithm alg1 --u '" + spec + "' --robots " + std::to_string(s.robots) + " --start " + start +
-         " --max-states " + std::to_string(bounds.max_states);
+         " --proposals " + to_string(bounds.proposals) + " --max-states " + std::to_string(bounds.max_states);
 }
 
 Configuration trap_start(const std::vector<Point>& points) {
@@ -53,9 +53,9 @@ Json trap_start_json(const std::vector<Point>& points) {
 namespace {
 
 /// The request `ascat search --algorithm alg1 --u SPEC --robots N --start
-/// together --max-states S` builds, with every other option at its default
-/// (the extended proposals, the similarity quotient, the integer-first
-/// path): what sweep_search_command() prints must repeat it exactly.
+/// together --proposals P --max-states S` builds, with every other option
+/// at its default (the similarity quotient, the integer-first path): what
+/// sweep_search_command() prints must repeat it exactly.
 struct GameSearch {
   std::unique_ptr<Algorithm> algorithm;
   SearchRequest request;
@@ -79,6 +79,7 @@ GameSearch game_search(const std::string& spec, int robots, const SweepBounds& b
   r.start = start ? *start : make_start(r.start_spec, robots, r.model, rng);
   r.question->check_start(r.start);
   r.limits.max_states = bounds.max_states;
+  r.proposals.set = bounds.proposals;
   r.progress = false;
   r.interrupt = interrupt;
   return g;
@@ -169,7 +170,10 @@ Json sweep_item_json(const SweepItemResult& r, const SweepBounds& bounds, bool w
                             {"command", sweep_search_command(r.spec, s, bounds)}});
   }
   j["searches"] = std::move(searches);
-  j["bounds"] = Json{{"robots", bounds.robots}, {"max_states", bounds.max_states}, {"max_size", bounds.max_size}};
+  j["bounds"] = Json{{"robots", bounds.robots},
+                     {"max_states", bounds.max_states},
+                     {"max_size", bounds.max_size},
+                     {"proposals", to_string(bounds.proposals)}};
   if (r.smallest_failing) j["certificate_check"] = r.certificate_check;
   if (with_certificate && r.certificate) j["certificate"] = *r.certificate;
   return j;

@@ -11,6 +11,7 @@
 #include "engine/conjecture/trap_set.hpp"
 #include "engine/io/json_io.hpp"
 #include "engine/search/search.hpp"
+#include "schedulers/proposals.hpp"
 
 #include <atomic>
 #include <optional>
@@ -24,6 +25,11 @@ struct SweepBounds {
   int robots = 4;                  ///< the game searches run n = 2 .. robots
   std::size_t max_states = 50000;   ///< states of each game search
   std::size_t max_size = 6;         ///< trap sets searched up to this size
+  /// The scheduler's proposals in the game searches.  Basic by default: a
+  /// subset of the extended ones, so every counterexample is one under
+  /// both, and with fewer actions per state the state bound reaches
+  /// deeper (docs/conjecture.md, "Which proposals").
+  ProposalSet proposals = ProposalSet::basic;
 };
 
 /// How a sequence's two answers compare with the conjecture.

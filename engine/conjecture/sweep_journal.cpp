@@ -30,7 +30,7 @@ Json sweep_definition_json(const SweepDefinition& d) {
   return Json{{"format", kFormat},
               {"inputs", d.inputs},
               {"bounds", Json{{"robots", d.bounds.robots}, {"max_states", d.bounds.max_states},
-                              {"max_size", d.bounds.max_size}}},
+                              {"max_size", d.bounds.max_size}, {"proposals", to_string(d.bounds.proposals)}}},
               {"sequences", std::move(seqs)}};
 }
 
@@ -76,6 +76,13 @@ SweepDefinition sweep_definition_from_json(const Json& j, const std::string& whe
   d.bounds.robots = static_cast<int>(count_field(b, "robots", where));
   d.bounds.max_states = count_field(b, "max_states", where);
   d.bounds.max_size = count_field(b, "max_size", where);
+  const Json& p = field(b, "proposals", where);
+  if (!p.is_string()) throw InputError(where + ": bounds.proposals is not a string");
+  try {
+    d.bounds.proposals = parse_proposal_set(p.get<std::string>());
+  } catch (const InputError& e) {
+    throw InputError(where + ": bounds.proposals: " + e.what());
+  }
   const Json& seqs = field(j, "sequences", where);
   if (!seqs.is_array()) throw InputError(where + ": 'sequences' is not an array");
   for (std::size_t i = 0; i < seqs.size(); ++i) {

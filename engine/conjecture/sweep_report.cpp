@@ -100,7 +100,8 @@ void summary_header(std::ostream& out, const SweepDefinition& d, std::size_t don
       << "- game searches: Algorithm 1 with the sequence as `u` (blind robots with the multiplicity bit, rigid "
          "moves, the plane), every robot starting at one point, n = 2 to "
       << b.robots << " robots, at most " << b.max_states
-      << " states each, stopping at the first n with a counterexample\n\n";
+      << " states each, " << to_string(b.proposals) << " proposals, stopping at the first n with a counterexample; "
+         "from the trap start (K + 1 robots on a trap set of K points) when none was found and a trap set was\n\n";
 }
 
 void class_table(std::ostream& out, const std::map<std::size_t, Json>& records) {
@@ -144,43 +145,55 @@ void disagreement_table(std::ostream& out, const std::map<std::size_t, Json>& re
   out << "\n";
 }
 
+/// Whether the record's counterexample came from the trap start.
+bool failed_from_trap_start(const Json& r) {
+  const Json& g = r.at("searches");
+  return !g.empty() && g.back().value("start", "together") == "trap-set" && g.back().at("verdict") == "counterexample";
+}
+
 void failing_distribution(std::ostream& out, const SweepDefinition& d, const std::map<std::size_t, Json>& records) {
-  // rows: number of distinct values; columns: smallest failing n, then none.
+  // Rows: the number of distinct values.  Columns: the smallest failing n
+  // from `together`, then the trap start (column -1), then none (0).
   std::map<std::size_t, std::map<int, std::size_t>> table;
   std::map<std::size_t, std::size_t> with_trap_set;
+  std::map<int, std::size_t> trap_start_robots;
   for (const auto& [id, r] : records) {
     const std::size_t v = r.at("values").get<std::size_t>();
     const Json& f = r.at("smallest_failing_robots");
-    ++table[v][f.is_null() ? 0 : f.get<int>()];
+    const int column = f.is_null() ? 0 : failed_from_trap_start(r) ? -1 : f.get<int>();
+    ++table[v][column];
+    if (column == -1) ++trap_start_robots[f.get<int>()];
     if (trap_set_found(r)) ++with_trap_set[v];
   }
   out << "## Smallest failing number of robots against the number of distinct u values\n\n| values | sequences | with a "
          "trap set |";
   for (int n = 2; n <= d.bounds.robots; ++n) out << " n = " << n << " |";
-  out << " no counterexample up to " << d.bounds.robots << " |\n|---:|---:|---:|";
-  for (int n = 2; n <= d.bounds.robots + 1; ++n) out << "---:|";
+  out << " from the trap start | no counterexample |\n|---:|---:|---:|";
+  for (int n = 2; n <= d.bounds.robots + 2; ++n) out << "---:|";
   out << "\n";
+  const auto cell = [](const std::map<int, std::size_t>& row, int column) {
+    const auto k = row.find(column);
+    return k == row.end() ? std::size_t{0} : k->second;
+  };
   for (const auto& [v, row] : table) {
     std::size_t total = 0;
     for (const auto& [n, k] : row) total += k;
     out << "| " << v << " | " << total << " | " << with_trap_set[v] << " |";
-    for (int n = 2; n <= d.bounds.robots; ++n) {
-      const auto k = row.find(n);
-      out << " " << (k == row.end() ? 0 : k->second) << " |";
-    }
-    const auto none = row.find(0);
-    out << " " << (none == row.end() ? 0 : none->second) << " |\n";
+    for (int n = 2; n <= d.bounds.robots; ++n) out << " " << cell(row, n) << " |";
+    out << " " << cell(row, -1) << " | " << cell(row, 0) << " |\n";
   }
-  std::size_t from_trap = 0;
-  for (const auto& [id, r] : records) {
-    const Json& g = r.at("searches");
-    if (!g.empty() && g.back().value("start", "together") == "trap-set" && g.back().at("verdict") == "counterexample") {
-      ++from_trap;
+  out << "\nThe columns n = 2 .. " << d.bounds.robots
+      << " count the smallest failing number of robots from `together`; \"from the trap start\" counts the sequences "
+         "defeated only from the trap start (a trap set of K points, K + 1 robots on it)";
+  if (!trap_start_robots.empty()) {
+    out << ", with";
+    bool first = true;
+    for (const auto& [n, k] : trap_start_robots) {
+      out << (first ? " " : ", ") << k << " at n = " << n;
+      first = false;
     }
   }
-  out << "\nA counterexample counts in the column of its number of robots. " << from_trap
-      << " of them come from the trap start (one robot on each point of the trap set found, a second on its first "
-         "point: K + 1 robots for K points), searched when no search from `together` found one.\n\n";
+  out << ".\n\n";
 }
 
 void completeness(std::ostream& out, const std::map<std::size_t, Json>& records) {

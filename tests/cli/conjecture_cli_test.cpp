@@ -101,18 +101,33 @@ TEST(ConjectureCli, OneSequencePrintsItsRecord) {
   EXPECT_EQ(j["certificate"]["format"], "ascat-witness/1");
 }
 
-TEST(ConjectureCli, TheRecordsCommandRepeatsTheSearch) {
-  // The command a record names gives the record's verdict and states.
-  const RunResult r = run_ascat({"conjecture", "--u", "periodic:1,0;0,2", "--robots", "3", "--max-states", "3000", "--json"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  for (const Json& s : Json::parse(r.out)["searches"]) {
-    const RunResult g = run_ascat({"search", "--algorithm", "alg1", "--u", "periodic:1,0;0,2", "--robots",
-                                   std::to_string(s["robots"].get<int>()), "--start", "together", "--max-states", "3000",
-                                   "--json", "--quiet"});
-    ASSERT_EQ(g.status, 0) << g.err;
-    const Json j = Json::parse(g.out);
-    EXPECT_EQ(j["verdict"], s["verdict"]);
-    EXPECT_EQ(j["states"], s["states"]);
+TEST(ConjectureCli, TheRecordsCommandsRepeatTheSearches) {
+  // The commands a record names give the record's verdicts and states, from
+  // `together` and from the trap start (the set's points, the first twice).
+  for (const char* u : {"periodic:1,0;0,2", "periodic:1,0;0,1;1,1"}) {
+    const RunResult r = run_ascat({"conjecture", "--u", u, "--robots", "3", "--max-states", "20000", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json record = Json::parse(r.out);
+    Json start = Json::array();
+    const Json& points = record["trap_set"]["points"];
+    for (std::size_t k = 0; k <= points.size() && !points.empty(); ++k) {
+      const Json& p = points[k == 0 ? 0 : k - 1];
+      start.push_back({{"l", p}, {"d", p}});
+    }
+    spill(temp_path("trap-start.json"), start.dump());
+    bool trap_start = false;
+    for (const Json& s : record["searches"]) {
+      trap_start = trap_start || s["start"] == "trap-set";
+      const std::string from = s["start"] == "together" ? "together" : temp_path("trap-start.json");
+      const RunResult g = run_ascat({"search", "--algorithm", "alg1", "--u", u, "--robots",
+                                     std::to_string(s["robots"].get<int>()), "--start", from, "--proposals", "basic",
+                                     "--max-states", "20000", "--json", "--quiet"});
+      ASSERT_EQ(g.status, 0) << g.err;
+      const Json j = Json::parse(g.out);
+      EXPECT_EQ(j["verdict"], s["verdict"]) << u << " " << s.dump();
+      EXPECT_EQ(j["states"], s["states"]) << u << " " << s.dump();
+    }
+    EXPECT_EQ(trap_start, std::string(u) == "periodic:1,0;0,1;1,1") << r.out;
   }
 }
 

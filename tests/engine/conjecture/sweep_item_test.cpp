@@ -3,6 +3,8 @@
 // and the in-process search is the one its command line repeats.
 #include "engine/conjecture/sweep_item.hpp"
 
+#include "engine/conjecture/sequence_families.hpp"
+
 #include "geometry/errors.hpp"
 
 #include <gtest/gtest.h>
@@ -84,7 +86,7 @@ TEST(SweepItem, ATrapSetDefeatsOneRobotMoreThanItsPoints) {
   EXPECT_EQ(start[0].l, start[1].l);
   EXPECT_EQ(sweep_search_command(r.spec, r.searches[2], b),
             "ascat search --algorithm alg1 --u 'periodic:1,0;0,1;1,1' --robots 5 --start trap-start.json "
-            "--max-states 20000");
+            "--proposals basic --max-states 20000");
 }
 
 TEST(SweepItem, ACounterexampleWithoutAnyTrapSet) {
@@ -98,6 +100,22 @@ TEST(SweepItem, ACounterexampleWithoutAnyTrapSet) {
   EXPECT_EQ(r.certificate_check, "VALID");
 }
 
+TEST(SweepItem, EveryPairOfValuesLosesToThreeRobots) {
+  // docs/conjecture.md, "Findings": two robots that look together at p,
+  // both sent by the frame that takes u_0 to the third robot's point q,
+  // either meet or one of them meets the third.  The searches must find
+  // that strategy for any pair, with or without a trap set.
+  SweepBounds b = small();
+  b.max_states = 20000;
+  for (const USequenceSpec& s : random_u_family(40, 3)) {
+    if (periodic_u_values(s.spec).size() != 2) continue;
+    const SweepItemResult r = run_sweep_item(s.spec, b);
+    ASSERT_TRUE(r.smallest_failing.has_value()) << s.spec;
+    EXPECT_LE(*r.smallest_failing, 3) << s.spec;
+    EXPECT_EQ(r.certificate_check, "VALID") << s.spec;
+  }
+}
+
 TEST(SweepItem, TheRecordHasNoTimesAndNamesItsCommands) {
   const SweepItemResult r = run_sweep_item("alternating", small());
   const Json a = sweep_item_json(r, small(), false), b = sweep_item_json(run_sweep_item("alternating", small()), small(), false);
@@ -106,7 +124,8 @@ TEST(SweepItem, TheRecordHasNoTimesAndNamesItsCommands) {
   EXPECT_TRUE(sweep_item_json(r, small(), true).contains("certificate"));
   EXPECT_FALSE(a["trap_set"].contains("seconds"));
   EXPECT_EQ(a["searches"][0]["command"],
-            "ascat search --algorithm alg1 --u 'alternating' --robots 2 --start together --max-states 3000");
+            "ascat search --algorithm alg1 --u 'alternating' --robots 2 --start together --proposals basic "
+            "--max-states 3000");
   EXPECT_EQ(a["bounds"]["max_states"], 3000);
 }
 

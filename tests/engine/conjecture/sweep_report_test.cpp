@@ -60,9 +60,29 @@ TEST(SweepReport, TheSummaryCountsAndLinksTheDisagreements) {
   EXPECT_NE(s.find("[trap set](disagreements/000003/trap-set.json)"), std::string::npos) << s;
   EXPECT_NE(s.find("| none of any size | 3 |"), std::string::npos) << s;
   EXPECT_NE(s.find("1 counterexample-only sequences have no trap set of any size"), std::string::npos) << s;
-  // values 2: 4 sequences, 2 with a trap set, n = 2: 0, n = 3: 2, none: 2.
-  EXPECT_NE(s.find("| 2 | 4 | 2 | 0 | 2 | 2 |"), std::string::npos) << s;
+  // values 2: 4 sequences, 2 with a trap set, n = 2: 0, n = 3: 2, trap start: 0, none: 2.
+  EXPECT_NE(s.find("| 2 | 4 | 2 | 0 | 2 | 0 | 2 |"), std::string::npos) << s;
   EXPECT_EQ(s.find("| 0 | `"), std::string::npos);  // the sequence of class both is no disagreement
+}
+
+TEST(SweepReport, ACounterexampleFromTheTrapStartHasItsColumn) {
+  auto rs = records();
+  Json r = record(4, "periodic:1,0;0,1;1,1", "both", true, 5);
+  Json searches = Json::array();
+  for (int n = 2; n <= 3; ++n) {
+    searches.push_back({{"start", "together"}, {"robots", n}, {"verdict", "none-incomplete"}, {"states", 10},
+                        {"complete", false}, {"command", "..."}});
+  }
+  searches.push_back({{"start", "trap-set"}, {"robots", 5}, {"verdict", "counterexample"}, {"states", 10},
+                      {"complete", false}, {"command", "..."}});
+  r["searches"] = searches;
+  rs[4] = r;
+  const std::string s = file(sweep_reports(definition(5), rs, {}), "summary.md");
+  // values 2: 5 sequences, 3 with a trap set, n = 2: 0, n = 3: 2, trap start: 1, none: 2.
+  EXPECT_NE(s.find("| 2 | 5 | 3 | 0 | 2 | 1 | 2 |"), std::string::npos) << s;
+  EXPECT_NE(s.find("with 1 at n = 5"), std::string::npos) << s;
+  const std::string csv = file(sweep_reports(definition(5), rs, {}), "results.csv");
+  EXPECT_NE(csv.find("5@trap-set:counterexample:10"), std::string::npos) << csv;
 }
 
 TEST(SweepReport, ResultsAreOneLinePerSequenceWithoutCertificates) {
