@@ -214,10 +214,7 @@ struct Failure {
 
 int run_sweep_here(const SweepJournal& journal, const SweepDefinition& d, SweepRecords done, std::size_t jobs,
                    bool quiet) {
-  std::vector<std::size_t> pending;
-  for (std::size_t id = 0; id < d.sequences.size(); ++id) {
-    if (!done.count(id)) pending.push_back(id);
-  }
+  const std::vector<std::size_t> pending = pending_sequences(d, done);
   SweepProgress progress(d, done, quiet);
   std::mutex m;
   std::vector<Failure> failures;
@@ -282,6 +279,24 @@ int run_sweep_here(const SweepJournal& journal, const SweepDefinition& d, SweepR
 }  // namespace
 
 // --- Shared with the MPI sweep.
+
+SweepDefinition open_sweep(const SweepJournal& journal, const std::optional<SweepDefinition>& fresh, SweepRecords& done) {
+  if (fresh) {
+    journal.create(*fresh);
+    return *fresh;
+  }
+  SweepDefinition d = journal.definition();
+  done = journal.finished(d);
+  return d;
+}
+
+std::vector<std::size_t> pending_sequences(const SweepDefinition& d, const SweepRecords& done) {
+  std::vector<std::size_t> pending;
+  for (std::size_t id = 0; id < d.sequences.size(); ++id) {
+    if (!done.count(id)) pending.push_back(id);
+  }
+  return pending;
+}
 
 Json sweep_record(std::size_t id, const USequenceSpec& s, Json result) {
   Json r;
@@ -393,15 +408,8 @@ int run_conjecture(const std::vector<std::string>& args) {
   }
   std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
   if (vm.count("jobs")) jobs = unsigned_option(vm, "jobs", 1, 256);
-  SweepDefinition def;
   SweepRecords done;
-  if (fresh) {
-    def = *fresh;
-    journal.create(def);
-  } else {
-    def = journal.definition();
-    done = journal.finished(def);
-  }
+  const SweepDefinition def = open_sweep(journal, fresh, done);
   return run_sweep_here(journal, def, std::move(done), jobs, quiet);
 }
 

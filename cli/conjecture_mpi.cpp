@@ -51,17 +51,8 @@ struct Plan {
 Plan prepare(const SweepJournal& journal, const std::optional<SweepDefinition>& fresh, SweepRecords& done) {
   Plan p;
   try {
-    SweepDefinition d;
-    if (fresh) {
-      d = *fresh;
-      journal.create(d);
-    } else {
-      d = journal.definition();
-      done = journal.finished(d);
-    }
-    for (std::size_t id = 0; id < d.sequences.size(); ++id) {
-      if (!done.count(id)) p.pending.push_back(id);
-    }
+    const SweepDefinition d = open_sweep(journal, fresh, done);
+    p.pending = pending_sequences(d, done);
     p.definition = sweep_definition_json(d).dump();
   } catch (const InputError& e) {
     p.error = e.what();

@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ascat::cli {
 
@@ -23,6 +24,14 @@ using SweepRecords = std::map<std::size_t, Json>;
 /// The record a sweep keeps of a sequence's result: the result's record
 /// with its id and source; the certificate only for a disagreement.
 Json sweep_record(std::size_t id, const USequenceSpec& s, Json result);
+
+/// Starts the sweep `fresh` in the journal's directory, or (none: --resume)
+/// reads back the sweep there and its finished records into `done`.
+/// Throws InputError as SweepJournal does.
+SweepDefinition open_sweep(const SweepJournal& journal, const std::optional<SweepDefinition>& fresh, SweepRecords& done);
+
+/// The ids of the sequences of `d` without a record in `done`, in order.
+std::vector<std::size_t> pending_sequences(const SweepDefinition& d, const SweepRecords& done);
 
 /// The progress line on stderr: done/total, rate, time left, classes.
 class SweepProgress {
