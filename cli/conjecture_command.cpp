@@ -23,7 +23,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <iomanip>
@@ -35,9 +34,6 @@
 namespace ascat::cli {
 
 namespace {
-
-std::atomic<bool> g_sweep_stop{false};
-extern "C" void on_sweep_sigint(int) { g_sweep_stop.store(true); }
 
 po::options_description conjecture_options() {
   po::options_description d("ascat conjecture");
@@ -240,7 +236,7 @@ int run_sweep_here(const SweepJournal& journal, const SweepDefinition& d, SweepR
         // disk), stops the sweep: what is journalled stays, --resume goes on.
         const std::lock_guard<std::mutex> lock(m);
         failures.push_back({id, e.what()});
-        g_sweep_stop.store(true);
+        SigintScope::request_stop();
       }
     });
   }
@@ -248,7 +244,7 @@ int run_sweep_here(const SweepJournal& journal, const SweepDefinition& d, SweepR
   ro.program = own_executable();
   ro.directory = scratch_directory(journal);
   ro.jobs = jobs;
-  ro.interrupt = &g_sweep_stop;
+  ro.interrupt = SigintScope::flag();
   ro.progress = [&](std::size_t, std::size_t, std::size_t running) {
     const std::lock_guard<std::mutex> lock(m);
     progress.show(running);
@@ -257,15 +253,10 @@ int run_sweep_here(const SweepJournal& journal, const SweepDefinition& d, SweepR
     std::cerr << "conjecture: " << pending.size() << " of " << d.sequences.size() << " sequences to run, " << jobs
               << " at a time, in '" << journal.directory() << "'\n";
   }
-  g_sweep_stop.store(false);
-  auto previous = std::signal(SIGINT, on_sweep_sigint);
-  try {
+  {
+    const SigintScope sigint;
     run_all(tasks, ro);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
   }
-  std::signal(SIGINT, previous);
   ::rmdir(ro.directory.c_str());  // empty unless a child could not be reaped
   progress.show(0, true);
   for (const Failure& f : failures) {

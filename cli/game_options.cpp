@@ -18,6 +18,7 @@ extern "C" void on_sigint(int) { g_interrupted.store(true); }
 SigintScope::SigintScope() : previous_((g_interrupted.store(false), std::signal(SIGINT, on_sigint))) {}
 SigintScope::~SigintScope() { std::signal(SIGINT, previous_); }
 const std::atomic<bool>* SigintScope::flag() { return &g_interrupted; }
+void SigintScope::request_stop() { g_interrupted.store(true); }
 
 void add_start_options(po::options_description& d) {
   d.add_options()

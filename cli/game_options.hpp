@@ -41,6 +41,8 @@ void check_exact(const Setup& s);
 std::string algorithm_text(const Algorithm& a);
 
 /// While it lives, Ctrl-C sets flag() instead of ending the process.
+/// The flag is cleared when a scope starts and keeps its value after it
+/// ends, so that the caller can read it then.
 class SigintScope {
 public:
   SigintScope();
@@ -48,6 +50,9 @@ public:
   SigintScope(const SigintScope&) = delete;
   SigintScope& operator=(const SigintScope&) = delete;
   static const std::atomic<bool>* flag();
+  /// Sets flag() as Ctrl-C would: for a run that must stop by itself (a
+  /// sweep whose record cannot be written), with the same clean stop.
+  static void request_stop();
 
 private:
   void (*previous_)(int);

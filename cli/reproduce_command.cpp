@@ -5,6 +5,7 @@
 // verify`, and writes the report (docs/reproduction.md).
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/game_options.hpp"
 #include "cli/job_runner.hpp"
 #include "engine/io/file_io.hpp"
 #include "engine/reproduce/reproduction_report.hpp"
@@ -15,7 +16,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -24,9 +24,6 @@
 namespace ascat::cli {
 
 namespace {
-
-std::atomic<bool> g_reproduce_interrupted{false};
-extern "C" void on_reproduce_sigint(int) { g_reproduce_interrupted.store(true); }
 
 po::options_description reproduce_options() {
   po::options_description d("ascat reproduce");
@@ -189,7 +186,7 @@ int run_reproduce(const std::vector<std::string>& args) {
   ro.program = own_executable();
   ro.directory = out_dir;
   ro.jobs = jobs;
-  ro.interrupt = &g_reproduce_interrupted;
+  ro.interrupt = SigintScope::flag();
   const auto t0 = std::chrono::steady_clock::now();
   if (!quiet) {
     ro.progress = [&, last = -1.0](std::size_t done, std::size_t total, std::size_t running) mutable {
@@ -205,16 +202,11 @@ int run_reproduce(const std::vector<std::string>& args) {
     std::cerr << "reproduce (" << to_string(effort) << "): " << tasks.size() << " commands, " << jobs
               << " at a time, in '" << out_dir << "'\n";
   }
-  g_reproduce_interrupted.store(false);
-  auto previous = std::signal(SIGINT, on_reproduce_sigint);
-  try {
+  {
+    const SigintScope sigint;
     run_all(tasks, ro);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
   }
-  std::signal(SIGINT, previous);
-  const bool interrupted = g_reproduce_interrupted.load();
+  const bool interrupted = SigintScope::flag()->load();
 
   Json table;
   table["format"] = "ascat-table1/1";
