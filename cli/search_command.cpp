@@ -59,6 +59,7 @@ po::options_description search_options() {
       ("dot-configurations", "with --dot: label each state with its canonical configuration as well")
       ("export-prism", po::value<std::string>(), "write the explored game as an MDP in PRISM's explicit format: PREFIX.tra, .sta, .lab, .props (docs/interop.md)")
       ("export-drn", po::value<std::string>(), "write the explored game as an MDP in Storm's DRN format into FILE")
+      ("threads", po::value<std::size_t>(), "threads of the exploration and the end-component analysis (default: all cores); the results do not depend on it")
       ("json", "print one JSON object instead of the report")
       ("quiet", "no progress line on stderr");
   return d;
@@ -72,7 +73,7 @@ bool run_option(const std::string& name) {
   return name == "json" || name == "quiet" || name == "witness" || name == "checkpoint" ||
          name == "checkpoint-every" || name == "resume" || name == "config" || name == "help" || name == "dot" ||
          name == "dot-all" || name == "dot-max" || name == "dot-configurations" || name == "export-prism" ||
-         name == "export-drn";
+         name == "export-drn" || name == "threads";
 }
 
 /// The output options a resumed search may be given (besides the limits
@@ -128,11 +129,11 @@ std::shared_ptr<CheckpointReader> resume_options(const po::options_description& 
   const std::string dir = vm["resume"].as<std::string>();
   for (const auto& [name, value] : vm) {
     if (value.defaulted() || name == "resume" || limit_option(name) || output_option(name) ||
-        name == "checkpoint-every") {
+        name == "checkpoint-every" || name == "threads") {
       continue;
     }
     throw InputError("--resume continues a search with the options stored in its checkpoint; --" + name +
-                     " cannot be given with it (only --time-limit, --memory-limit, --checkpoint-every, --witness, "
+                     " cannot be given with it (only --time-limit, --memory-limit, --checkpoint-every, --threads, --witness, "
                      "--dot, --dot-all, --dot-max, --dot-configurations, --export-prism, --export-drn, --json and "
                      "--quiet)");
   }
@@ -295,6 +296,7 @@ SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkp
   r.model = s.model;
   r.expansion = s.expansion;
   r.progress = vm.count("quiet") == 0;
+  r.threads = vm.count("threads") ? unsigned_option(vm, "threads", 1, 1024) : hardware_threads();
   r.interrupt = SigintScope::flag();
   c.resumed = checkpoint.resume != nullptr;
   r.checkpoint = std::move(checkpoint);
@@ -328,6 +330,7 @@ void print_json(const SearchCommand& c, const SearchOutcome& o, const ExportRepo
   j["complete"] = o.complete;
   j["seconds"] = seconds;
   j["seconds_all_runs"] = o.seconds_before + seconds;
+  j["threads"] = r.threads;
   j["expanded"] = st.expanded;
   j["actions"] = st.actions;
   j["unexplored"] = st.unexplored();
@@ -431,6 +434,8 @@ void print_text(const SearchCommand& c, const SearchOutcome& o, const ExportRepo
       << " successors dropped, " << st.truncated_actions << " truncated computes)\n"
       << std::fixed << std::setprecision(2) << "seconds: " << seconds;
   if (c.resumed) out << " (" << o.seconds_before + seconds << " with the runs before the resume)";
+  // The thread count shares the line of what depends on it: time and memory.
+  out << " on " << r.threads << (r.threads == 1 ? " thread" : " threads");
   out << ", peak memory: " << (o.peak_memory_bytes >> 20) << " MiB, store: " << std::setprecision(1) << per_state
       << " bytes/state\n"
       << "arithmetic: " << to_string(r.arithmetic) << " (" << o.integer_states << " of " << st.expanded

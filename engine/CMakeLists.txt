@@ -20,7 +20,7 @@ add_library(ascat_engine
   analysis/strong_components.cpp analysis/end_components.cpp analysis/good_end_component.cpp
   analysis/horizon_probability.cpp analysis/expected_cost.cpp analysis/round_product.cpp
   explore/state_store.cpp explore/successor_generator.cpp explore/integer_successors.cpp
-  explore/next_state_generator.cpp explore/explorer.cpp
+  explore/next_state_generator.cpp explore/parallel_expansion.cpp explore/explorer.cpp
   certificate/certificate.cpp certificate/certificate_check.cpp certificate/witness_writer.cpp
   certificate/concrete_path.cpp
   export/fair_product.cpp export/prism_export.cpp export/drn_export.cpp export/game_dot.cpp export/game_exports.cpp

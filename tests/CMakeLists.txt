@@ -69,6 +69,7 @@ ascat_test(engine/analysis/expected_cost_test.cpp)
 
 ascat_test(engine/explore/state_store_test.cpp)
 ascat_test(engine/explore/explorer_test.cpp)
+ascat_test(engine/explore/parallel_expansion_test.cpp)
 ascat_test(engine/explore/integer_successors_test.cpp)
 
 ascat_test(engine/export/fair_product_test.cpp)

@@ -5,11 +5,20 @@
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <new>
 #include <type_traits>
 
 namespace ascat {
+
+Explorer::Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p, ArithmeticPath path,
+                   ParallelOptions par)
+    : generator_(g, q, l.max_coord_bits, path), limits_(l), progress_(p), parallel_(par) {
+  parallel_.threads = std::max<std::size_t>(parallel_.threads, 1);
+}
+
+Explorer::~Explorer() = default;
 
 template <class V>
 void Explorer::admit_growth(const V& v, std::size_t extra) {
@@ -114,6 +123,8 @@ void Explorer::start_from(const Configuration& start) {
   finished_ = false;
   work_.integer_states = 0;
   work_.exact_fallbacks = 0;
+  pool_.reset();
+  next_progress_ = next_reserve_ = 0;
   const Canonical s0 = canonical_form(start, generator_.quotient());
   start_map_ = s0.map;
   std::string enc;
@@ -153,6 +164,10 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
     store_full_ = true;
     return std::nullopt;
   }
+  return insert_state(enc, encoded_collision(enc, robots_, decoded_));
+}
+
+StateId Explorer::insert_state(std::string_view enc, bool collision) {
   if (const std::size_t grow = store_.insert_growth(enc.size())) monitor_->admit(grow);
   admit_growth(depth_, 1);
   admit_growth(graph_.collision, 1);
@@ -164,17 +179,7 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
   reserve_growth(graph_.action_begin, store_.size() + 2);
   const StateId id = store_.insert(enc).first;
   depth_.push_back(depth_[cursor_] + 1);
-  // Collisions are read from the integers when the encoding has them (it
-  // nearly always has), without building GMP rationals.
-  if (decode_integer_configuration(enc, robots_, decoded_)) {
-    bool shared = false;
-    for (std::size_t i = 0; i < robots_ && !shared; ++i) {
-      for (std::size_t j = i + 1; j < robots_ && !shared; ++j) shared = decoded_.points[2 * i] == decoded_.points[2 * j];
-    }
-    graph_.collision.push_back(shared);
-  } else {
-    graph_.collision.push_back(has_collision(decode_configuration(enc, robots_)));
-  }
+  graph_.collision.push_back(collision);
   return id;
 }
 
@@ -207,6 +212,8 @@ void Explorer::rollback(const Mark& m) {
   work_.exact_fallbacks = m.fallbacks;
   store_full_ = m.store_full;
   work_.release();
+  // The workers' map to the graph's values may name values just removed.
+  if (pool_) pool_->forget_value_ids();
 }
 
 std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
@@ -250,6 +257,118 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
   return std::nullopt;
 }
 
+std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& probe) {
+  // The batch: stored states only (the store is frozen while the workers
+  // read it), ending at the next probe (which must see exactly the states a
+  // one-thread search has expanded then) and before the first state at the
+  // depth limit (depths never decrease along the ids).
+  const std::size_t per_batch = 1024 * parallel_.threads;
+  StateId last = static_cast<StateId>(std::min<std::size_t>(store_.size(), cursor_ + per_batch));
+  if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, cursor_ + 1)));
+  if (limits_.max_depth != std::numeric_limits<std::size_t>::max()) {
+    const auto first_deep = std::lower_bound(depth_.begin() + cursor_, depth_.begin() + last, limits_.max_depth,
+                                             [](std::uint32_t d, std::size_t limit) { return d < limit; });
+    last = static_cast<StateId>(first_deep - depth_.begin());
+  }
+  // A small frontier (the first levels, a thin search) is not worth waking
+  // the threads for.
+  if (last - cursor_ < 8 * parallel_.threads) return expand_next(goal);
+  if (!pool_) pool_ = std::make_unique<ParallelExpander>(generator_, robots_, parallel_.threads);
+  try {
+    if (auto stop = pool_->expand(store_, cursor_, last, *monitor_, goal ? &goal : nullptr)) return stop;
+  } catch (const std::bad_alloc&) {
+    // A worker's buffers are its own; nothing of the graph was touched.
+    return StopReason::memory_limit;
+  }
+  while (cursor_ < last) {
+    bool fallback = false;
+    if (auto stop = commit_state(goal, fallback)) return stop;
+    if (fallback) break;
+  }
+  return std::nullopt;
+}
+
+std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallback) {
+  const BatchState& st = pool_->state(cursor_);
+  ParallelExpander::Worker& wk = pool_->worker(st.worker);
+  const Mark before = mark();
+  try {
+    monitor_->poll();
+    // The encodings this worker met first in this state, in the order it
+    // met them: those still new get the next ids, in that order -- the
+    // order in which a one-thread search inserts them, since a state's
+    // successors are looked up in the same order by both and every state
+    // before this one is committed already.
+    wk.resolved.resize(st.created_end, ParallelExpander::kProvisional);
+    pending_.clear();
+    for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
+      if (const auto id = store_.find(wk.created.encoding(static_cast<StateId>(i)))) {
+        wk.resolved[i] = *id;
+      } else {
+        pending_.push_back(i);
+      }
+    }
+    if (store_.size() + pending_.size() > limits_.max_states) {
+      // The store fills up inside this state: the one-thread search drops
+      // its successors from there on (which changes the state's actions),
+      // so the state is expanded again exactly as it does it.
+      fallback = true;
+      return expand_next(goal);
+    }
+    for (std::size_t i : pending_) {
+      wk.resolved[i] = insert_state(wk.created.encoding(static_cast<StateId>(i)), wk.created_collision[i]);
+    }
+    stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_[cursor_]);
+    for (std::size_t a = st.action_begin; a < st.action_end; ++a) commit_action(wk, wk.actions[a]);
+    stats_.dropped += st.dropped;
+    work_.integer_states += st.integer ? 1 : 0;
+    work_.exact_fallbacks += st.fallbacks;
+    admit_growth(graph_.action_begin, 1);
+    admit_growth(graph_.explored, 1);
+  } catch (const LimitReached& e) {
+    rollback(before);
+    return e.reason();
+  } catch (const std::bad_alloc&) {
+    rollback(before);
+    return StopReason::memory_limit;
+  }
+  graph_.action_begin.push_back(graph_.actions.size());
+  graph_.explored.push_back(true);
+  ++stats_.expanded;
+  ++cursor_;
+  if (st.goal) return StopReason::goal;
+  return std::nullopt;
+}
+
+std::uint32_t Explorer::global_value(ParallelExpander::Worker& w, std::uint32_t local) {
+  // Asked in the order record() asks value_id(), so the graph's table lists
+  // the values in the order of a one-thread search.
+  std::uint32_t& g = w.global_value[local];
+  if (g == ParallelExpander::kNoValue) g = value_id(w.values[local]);
+  return g;
+}
+
+void Explorer::commit_action(ParallelExpander::Worker& w, const BatchAction& a) {
+  admit_growth(graph_.targets, a.count);
+  admit_growth(graph_.target_probability, a.count);
+  admit_growth(graph_.actions, 1);
+  admit_growth(graph_.action_escape, 1);
+  admit_growth(graph_.action_coins, 1);
+  admit_growth(graph_.target_begin, 1);
+  for (std::uint64_t t = a.target_begin; t < a.target_begin + a.count; ++t) {
+    StateId id = w.targets[t];
+    if ((id & ParallelExpander::kProvisional) != 0) id = w.resolved[id & ~ParallelExpander::kProvisional];
+    graph_.targets.push_back(id);
+    graph_.target_probability.push_back(global_value(w, w.target_values[t]));
+  }
+  graph_.actions.push_back(ActionInfo{a.robot, a.compute, a.escape});
+  graph_.action_escape.push_back(a.escape ? global_value(w, a.escape_value) : 0);
+  graph_.action_coins.push_back(global_value(w, a.coins_value));
+  graph_.target_begin.push_back(graph_.targets.size());
+  stats_.transitions += a.outcomes;
+  if (a.truncated) ++stats_.truncated_actions;
+}
+
 std::optional<StopReason> Explorer::run_probe(const Probe& probe) {
   // The probe of the partial graph comes first, for the states expanded so
   // far: a probe stopped by a limit is then run again by a resumed search,
@@ -288,13 +407,19 @@ void Explorer::between_states(double seconds_now) {
     checkpoint_hook_(*this);
     if (monitor_->checkpoint_due()) monitor_->checkpoint_written();
   }
-  if ((cursor_ & 63) != 0) return;
+  // Every 64 states, or after each batch of a parallel search (which moves
+  // the cursor by more).
+  if (cursor_ < next_progress_) return;
+  next_progress_ = cursor_ + 64;
   if (progress_.show) {
     monitor_->progress({seconds_before_ + seconds_now, store_.size(), store_.size() - cursor_, stats_.transitions});
   }
   // Room for the analysis of the graph as it grows (the monitor's memory
   // check and every admission keep it free).
-  if ((cursor_ & 1023) == 0) monitor_->set_reserve(analysis_reserve());
+  if (cursor_ >= next_reserve_) {
+    next_reserve_ = cursor_ + 1024;
+    monitor_->set_reserve(analysis_reserve());
+  }
 }
 
 void Explorer::run(const Goal& goal, const Probe& probe) {
@@ -328,6 +453,8 @@ void Explorer::run(const Goal& goal, const Probe& probe) {
     } else if (depth_[cursor_] >= limits_.max_depth) {
       // Breadth-first: every later state is at least as deep.
       stop = StopReason::max_depth;
+    } else if (parallel_.threads > 1 && limits_.max_states < ParallelExpander::kProvisional) {
+      stop = expand_batch(goal, probe);
     } else {
       stop = expand_next(goal);
     }
@@ -336,6 +463,7 @@ void Explorer::run(const Goal& goal, const Probe& probe) {
   // it, and what the scratch held.
   monitor_->set_reserve(0);
   work_.release();
+  if (pool_) pool_->release();
   monitor_ = nullptr;
   stats_.seconds = seconds_before_ + seconds();
   seconds_before_ = stats_.seconds;

@@ -6,6 +6,7 @@
 
 #include "engine/analysis/game_graph.hpp"
 #include "engine/explore/next_state_generator.hpp"
+#include "engine/explore/parallel_expansion.hpp"
 #include "engine/explore/state_store.hpp"
 #include "engine/io/monitor.hpp"
 
@@ -13,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -60,9 +62,12 @@ struct ExplorationStats {
 
 class Explorer {
 public:
+  /// With `par.threads` > 1 the states are expanded in batches by that
+  /// many threads; the store, the graph, the statistics (apart from seconds
+  /// and memory) and everything derived from them are those of one thread.
   Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {},
-           ArithmeticPath path = ArithmeticPath::integer_first)
-      : generator_(g, q, l.max_coord_bits, path), limits_(l), progress_(p) {}
+           ArithmeticPath path = ArithmeticPath::integer_first, ParallelOptions par = {});
+  ~Explorer();
 
   using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
   using Probe = std::function<bool(const GameGraph&)>;
@@ -70,7 +75,12 @@ public:
   /// Explores from `start`.  `goal(state, action)` (optional) stops the
   /// search as soon as it holds for an expanded action (such a search uses
   /// the exact path: the goal reads successor configurations).  The start's
-  /// canonical state has id 0.
+  /// canonical state has id 0.  With several threads the goal is called
+  /// from all of them, on states of a batch whose successors may carry
+  /// provisional ids: it must be thread-safe and read configurations, never
+  /// target ids (the questions' goals do).  Each state's actions go to the
+  /// goal in the same order as on one thread, and the search stops after the
+  /// first state (in id order) whose action reached it.
   /// `probe(graph)` (optional) is called after 1024, 2048, 4096, ...
   /// expanded states (a geometric schedule keeps its total cost linear) with
   /// the graph so far, unexpanded states padded with empty action ranges;
@@ -131,9 +141,26 @@ private:
   /// The id of a successor's encoding, inserted at the next depth when new;
   /// nothing when the store is full (Storm's state-to-id callback).
   std::optional<StateId> id_of(const std::string& encoding);
+  /// Stores a new successor's encoding at the next depth and returns its id
+  /// (admitting the memory first).  Precondition: not stored, store not full.
+  StateId insert_state(std::string_view encoding, bool collision);
   /// Expands the state at the cursor and records its actions: the stop it
   /// ends with (a limit, rolled back; the goal), nothing otherwise.
   std::optional<StopReason> expand_next(const Goal& goal);
+  /// Expands the states from the cursor on, up to the next probe, the depth
+  /// limit or the batch size, on all threads, then commits them in id order
+  /// (or expands the first only, when the frontier is small): the stop it
+  /// ends with, nothing otherwise.
+  std::optional<StopReason> expand_batch(const Goal& goal, const Probe& probe);
+  /// Commits the batch's state at the cursor: resolves its new successors,
+  /// records its actions.  `fallback` is set when the store would overflow
+  /// in this state: it is then expanded again by expand_next(), which drops
+  /// exactly the successors a one-thread search drops, and the batch ends.
+  std::optional<StopReason> commit_state(const Goal& goal, bool& fallback);
+  /// Appends one action of a worker's batch to the graph and the statistics.
+  void commit_action(ParallelExpander::Worker& w, const BatchAction& a);
+  /// The graph's value id of worker `w`'s local value `local`.
+  std::uint32_t global_value(ParallelExpander::Worker& w, std::uint32_t local);
   /// Runs the probe on the graph so far: the stop it ends with, if any.
   std::optional<StopReason> run_probe(const Probe& probe);
   /// Checkpoint, progress line and analysis reserve, between two states.
@@ -161,6 +188,10 @@ private:
   NextStateGenerator generator_;
   ExplorationLimits limits_;
   ProgressOptions progress_;
+  ParallelOptions parallel_;
+  std::unique_ptr<ParallelExpander> pool_;  ///< built on the first batch
+  std::vector<std::size_t> pending_;        ///< scratch of commit_state()
+  StateId next_progress_ = 0, next_reserve_ = 0;  ///< cursor of the next progress line, reserve update
   std::size_t robots_ = 0;
   Workspace work_;  ///< the one worker's scratch
   IntegerConfiguration decoded_;  ///< scratch of id_of()

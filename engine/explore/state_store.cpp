@@ -331,4 +331,15 @@ bool StateStore::load(CheckpointReader& in) {
   return true;
 }
 
+bool encoded_collision(std::string_view bytes, std::size_t n, IntegerConfiguration& scratch) {
+  // Collisions are read from the integers without building GMP rationals.
+  if (!decode_integer_configuration(bytes, n, scratch)) return has_collision(decode_configuration(bytes, n));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (scratch.points[2 * i] == scratch.points[2 * j]) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace ascat

@@ -53,6 +53,11 @@ bool decode_integer_configuration(std::string_view bytes, std::size_t n, Integer
 /// Inverse of encode_configuration for `n` robots.
 Configuration decode_configuration(std::string_view bytes, std::size_t n);
 
+/// Whether two robots of the stored encoding `bytes` (`n` robots) share a
+/// location, read from the integers when the encoding has them (it nearly
+/// always has) and from GMP rationals otherwise; `scratch` is reused.
+bool encoded_collision(std::string_view bytes, std::size_t n, IntegerConfiguration& scratch);
+
 /// Largest bit length of a numerator or denominator among the coordinates.
 std::size_t coordinate_bits(const Configuration& c);
 

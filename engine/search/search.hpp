@@ -55,6 +55,9 @@ struct SearchRequest {
   /// Per search; `max_states` also bounds the fewest-robots rounds; the time
   /// and memory limits are the whole run's.
   ExplorationLimits limits;
+  /// Threads of the explorations and the end-component analysis; the
+  /// outcome (apart from seconds and memory) does not depend on it.
+  std::size_t threads = 1;
   bool progress = true;                          ///< progress lines on stderr
   const std::atomic<bool>* interrupt = nullptr;  ///< set by a SIGINT handler
   /// The deadline (limits.time_limit) counts from here, and over the runs

@@ -350,6 +350,31 @@ TEST(SearchCli, IntegerAndExactArithmeticGiveTheSameCertificate) {
   }
 }
 
+TEST(SearchCli, ThreadsChangeNeitherTheReportNorTheCertificate) {
+  // The report apart from its time-and-memory line, and the certificate
+  // byte for byte, for 1, 2 and 4 threads: a counterexample, a blind search
+  // cut by --max-states and a vision search.
+  const std::vector<std::string> cases = {kCase1, "search --u " + kPeriodic3 + " --robots 3 --max-states 60000",
+                                          "search --algorithm alg2 --robots 3 --max-states 20000"};
+  for (const std::string& base : cases) {
+    std::string report, witness;
+    for (const std::string threads : {"1", "2", "4"}) {
+      const std::string w = temp_path("threads.json");  // the report names it
+      const std::string cmd = base + " --quiet --threads " + threads + (base == kCase1 ? " --witness " + w : "");
+      const RunResult r = run_ascat(cmd);
+      ASSERT_EQ(r.status, 0) << show(cmd, r);
+      EXPECT_NE(r.out.find(" on " + threads + (threads == "1" ? " thread," : " threads,")), std::string::npos) << r.out;
+      if (threads == "1") {
+        report = remove_seconds_line(r.out);
+        if (base == kCase1) witness = slurp(w);
+        continue;
+      }
+      EXPECT_EQ(remove_seconds_line(r.out), report) << cmd;
+      if (base == kCase1) EXPECT_EQ(slurp(w), witness) << cmd;
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------
 // 11: bad input exits 2 with one line on stderr and writes no file.
 
@@ -372,6 +397,8 @@ TEST(SearchCli, BadInputExitsTwoWithOneLineAndNoWitness) {
       {"--algorithm alg1 --weights inverse-square", true},
       {"--max-states 0", true},
       {"--arithmetic fast", true},
+      {"--threads 0", true},
+      {"--threads many", true},
   };
   for (const Case& c : cases) {
     std::remove(w.c_str());
@@ -389,6 +416,7 @@ TEST(SearchCli, BadInputExitsTwoWithOneLineAndNoWitness) {
   EXPECT_NE(run_ascat("search --fractions 1/x").err.find("1/x"), std::string::npos);
   EXPECT_NE(run_ascat("search --question safe-zone").err.find("APART"), std::string::npos);
   EXPECT_NE(run_ascat("search --min-move 1/10 --quotient similarity").err.find("translation"), std::string::npos);
+  EXPECT_NE(run_ascat("search --threads 0").err.find("--threads"), std::string::npos);
 }
 
 // ---------------------------------------------------------------------------

@@ -18,9 +18,11 @@
 #include <set>
 #include <thread>
 #include "tests/support/exact_values.hpp"
+#include "tests/support/same_exploration.hpp"
 
 namespace ascat {
 namespace {
+using test::expect_same_exploration;
 using test::pt;
 
 Robot idle(long x, long y) { return {pt(x, y), pt(x, y)}; }
@@ -221,42 +223,6 @@ TEST(Explorer, GoalStopsTheSearch) {
 
 // ---------------------------------------------------------------------------
 // Limits inside a state, checkpoints and resume.
-
-/// The same exploration, compared field by field and byte for byte (the
-/// seconds, the memory and the store's capacities aside).
-void expect_same_exploration(const Explorer& a, const Explorer& b) {
-  ASSERT_EQ(a.store().size(), b.store().size());
-  for (StateId s = 0; s < a.store().size(); ++s) ASSERT_EQ(a.store().encoding(s), b.store().encoding(s)) << s;
-  const GameGraph &ga = a.graph(), &gb = b.graph();
-  EXPECT_EQ(ga.robots, gb.robots);
-  EXPECT_EQ(ga.action_begin, gb.action_begin);
-  ASSERT_EQ(ga.actions.size(), gb.actions.size());
-  for (std::size_t i = 0; i < ga.actions.size(); ++i) {
-    ASSERT_EQ(ga.actions[i].robot, gb.actions[i].robot) << i;
-    ASSERT_EQ(ga.actions[i].compute, gb.actions[i].compute) << i;
-    ASSERT_EQ(ga.actions[i].escape, gb.actions[i].escape) << i;
-  }
-  EXPECT_EQ(ga.target_begin, gb.target_begin);
-  EXPECT_EQ(ga.targets, gb.targets);
-  EXPECT_EQ(ga.explored, gb.explored);
-  // The probabilities, escapes and coins, and the table of their values.
-  EXPECT_EQ(ga.target_probability, gb.target_probability);
-  EXPECT_EQ(ga.action_escape, gb.action_escape);
-  EXPECT_EQ(ga.action_coins, gb.action_coins);
-  EXPECT_EQ(ga.values, gb.values);
-  EXPECT_EQ(ga.collision, gb.collision);
-  const ExplorationStats &sa = a.stats(), &sb = b.stats();
-  EXPECT_EQ(sa.states, sb.states);
-  EXPECT_EQ(sa.expanded, sb.expanded);
-  EXPECT_EQ(sa.actions, sb.actions);
-  EXPECT_EQ(sa.transitions, sb.transitions);
-  EXPECT_EQ(sa.dropped, sb.dropped);
-  EXPECT_EQ(sa.truncated_actions, sb.truncated_actions);
-  EXPECT_EQ(sa.max_depth_reached, sb.max_depth_reached);
-  EXPECT_EQ(sa.stop, sb.stop);
-  EXPECT_EQ(a.integer_states(), b.integer_states());
-  EXPECT_EQ(a.exact_fallbacks(), b.exact_fallbacks());
-}
 
 /// A directory of this test, removed at the end.
 /// Writes `ex`'s checkpoint into `dir` (committed).
