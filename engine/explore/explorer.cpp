@@ -56,6 +56,7 @@ std::uint32_t Explorer::value_id(const Rational& v) {
 
 void Explorer::index_values() {
   value_ids_.clear();
+  value_cache_.clear();
   for (std::size_t i = 0; i < graph_.values.size(); ++i) value_ids_.emplace(graph_.values[i], static_cast<std::uint32_t>(i));
 }
 
@@ -80,7 +81,9 @@ void Explorer::record(const ActionRecord& a) {
   for (std::size_t i = 0; i < a.count; ++i) {
     if (a.targets[i]) {
       graph_.targets.push_back(*a.targets[i]);
-      graph_.target_probability.push_back(value_id(*a.probabilities[i]));
+      graph_.target_probability.push_back(
+          a.value_table != 0 ? value_cache_.get(a.value_table, a.probability_ids[i], [&] { return value_id(*a.probabilities[i]); })
+                             : value_id(*a.probabilities[i]));
     } else {
       info.escape = true;
       if (!escape) escape = Rational(0);
@@ -90,7 +93,11 @@ void Explorer::record(const ActionRecord& a) {
   }
   graph_.actions.push_back(info);
   graph_.action_escape.push_back(escape ? value_id(*escape) : 0);
-  graph_.action_coins.push_back(value_id(a.coins != nullptr ? *a.coins : Rational(0)));
+  if (a.value_table != 0) {
+    graph_.action_coins.push_back(value_cache_.get(a.value_table, a.coins_id, [&] { return value_id(*a.coins); }));
+  } else {
+    graph_.action_coins.push_back(value_id(a.coins != nullptr ? *a.coins : Rational(0)));
+  }
   graph_.target_begin.push_back(graph_.targets.size());
   stats_.transitions += a.count;
   if (a.truncated) ++stats_.truncated_actions;
@@ -177,9 +184,11 @@ StateId Explorer::insert_state(std::string_view enc, bool collision) {
   // stopped never allocates.
   reserve_growth(graph_.explored, store_.size() + 1);
   reserve_growth(graph_.action_begin, store_.size() + 2);
-  const StateId id = store_.insert(enc).first;
-  depth_.push_back(depth_[cursor_] + 1);
-  graph_.collision.push_back(collision);
+  const auto [id, inserted] = store_.insert(enc);
+  if (inserted) {
+    depth_.push_back(depth_[cursor_] + 1);
+    graph_.collision.push_back(collision);
+  }
   return id;
 }
 
@@ -212,7 +221,8 @@ void Explorer::rollback(const Mark& m) {
   work_.exact_fallbacks = m.fallbacks;
   store_full_ = m.store_full;
   work_.release();
-  // The workers' map to the graph's values may name values just removed.
+  // The maps to the graph's values may name values just removed.
+  value_cache_.clear();
   if (pool_) pool_->forget_value_ids();
 }
 
@@ -300,23 +310,23 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
     // successors are looked up in the same order by both and every state
     // before this one is committed already.
     wk.resolved.resize(st.created_end, ParallelExpander::kProvisional);
-    pending_.clear();
     for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
-      if (const auto id = store_.find(wk.created.encoding(static_cast<StateId>(i)))) {
-        wk.resolved[i] = *id;
-      } else {
-        pending_.push_back(i);
+      const std::string_view enc = wk.created.encoding(static_cast<StateId>(i));
+      if (store_.size() >= limits_.max_states) {
+        if (const auto id = store_.find(enc)) {
+          wk.resolved[i] = *id;
+          continue;
+        }
+        // The store fills up inside this state: the one-thread search
+        // drops its successors from there on (which changes the state's
+        // actions), so the state is expanded again exactly as it does it.
+        rollback(before);
+        fallback = true;
+        return expand_next(goal);
       }
-    }
-    if (store_.size() + pending_.size() > limits_.max_states) {
-      // The store fills up inside this state: the one-thread search drops
-      // its successors from there on (which changes the state's actions),
-      // so the state is expanded again exactly as it does it.
-      fallback = true;
-      return expand_next(goal);
-    }
-    for (std::size_t i : pending_) {
-      wk.resolved[i] = insert_state(wk.created.encoding(static_cast<StateId>(i)), wk.created_collision[i]);
+      // One probe of the store finds the encoding (a state before this one
+      // in the batch stored it) or stores it.
+      wk.resolved[i] = insert_state(enc, wk.created_collision[i]);
     }
     stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_[cursor_]);
     for (std::size_t a = st.action_begin; a < st.action_end; ++a) commit_action(wk, wk.actions[a]);

@@ -141,8 +141,8 @@ private:
   /// The id of a successor's encoding, inserted at the next depth when new;
   /// nothing when the store is full (Storm's state-to-id callback).
   std::optional<StateId> id_of(const std::string& encoding);
-  /// Stores a new successor's encoding at the next depth and returns its id
-  /// (admitting the memory first).  Precondition: not stored, store not full.
+  /// The id of a successor's encoding, stored at the next depth when new
+  /// (admitting the memory first).  Precondition: the store is not full.
   StateId insert_state(std::string_view encoding, bool collision);
   /// Expands the state at the cursor and records its actions: the stop it
   /// ends with (a limit, rolled back; the goal), nothing otherwise.
@@ -153,9 +153,10 @@ private:
   /// ends with, nothing otherwise.
   std::optional<StopReason> expand_batch(const Goal& goal, const Probe& probe);
   /// Commits the batch's state at the cursor: resolves its new successors,
-  /// records its actions.  `fallback` is set when the store would overflow
-  /// in this state: it is then expanded again by expand_next(), which drops
-  /// exactly the successors a one-thread search drops, and the batch ends.
+  /// records its actions.  `fallback` is set when the store fills up in
+  /// this state: it is then rolled back and expanded again by expand_next(),
+  /// which drops exactly the successors a one-thread search drops, and the
+  /// batch ends.
   std::optional<StopReason> commit_state(const Goal& goal, bool& fallback);
   /// Appends one action of a worker's batch to the graph and the statistics.
   void commit_action(ParallelExpander::Worker& w, const BatchAction& a);
@@ -190,7 +191,6 @@ private:
   ProgressOptions progress_;
   ParallelOptions parallel_;
   std::unique_ptr<ParallelExpander> pool_;  ///< built on the first batch
-  std::vector<std::size_t> pending_;        ///< scratch of commit_state()
   StateId next_progress_ = 0, next_reserve_ = 0;  ///< cursor of the next progress line, reserve update
   std::size_t robots_ = 0;
   Workspace work_;  ///< the one worker's scratch
@@ -198,6 +198,7 @@ private:
   StateStore store_;
   GameGraph graph_;
   std::map<Rational, std::uint32_t> value_ids_;  ///< graph_.values -> index
+  ValueIdCache value_cache_;                     ///< work_'s integer value ids -> index
   ExplorationStats stats_;
   Similarity start_map_;
   // The breadth-first search between two states (what save() writes).

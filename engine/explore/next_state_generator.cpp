@@ -76,7 +76,10 @@ void NextStateGenerator::expand(std::string_view bytes, std::size_t robots, cons
   // The store may grow while this state is expanded: work on a copy.
   w.state_bytes.assign(bytes);
   if (integer_ && !exact_needed && decode_integer_configuration(w.state_bytes, robots, w.parent)) {
-    if (!w.fast) w.fast.emplace(gen_.model(), gen_.algorithm(), gen_.proposals(), gen_.expansion());
+    if (!w.fast) {
+      w.fast.emplace(gen_.model(), gen_.algorithm(), gen_.proposals(), gen_.expansion());
+      ++w.value_table;
+    }
     // expand_integer() gives up, if at all, before it records anything.
     if (expand_integer(w.parent, id_of, w, sink)) {
       ++w.integer_states;
@@ -156,6 +159,7 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
   for (const IntegerAction& a : w.actions.actions) {
     w.targets.clear();
     w.probabilities.clear();
+    w.integer_ids.clear();
     const std::size_t at = w.keys.size();
     begin_key(w.keys, a.robot, a.compute, a.residual, a.end - a.begin);
     for (std::uint32_t i = a.begin; i < a.end; ++i) {
@@ -163,6 +167,7 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
       const std::optional<StateId> id = patch_id(c, a.robot, o, id_of, w);
       w.targets.push_back(id);
       w.probabilities.push_back(&w.fast->probability(o.probability));
+      w.integer_ids.push_back(o.probability);
       w.keys.push_back(key_entry(id, o.probability));
     }
     if (!first_of_equal(w.keys, w.key_slots, at)) continue;
@@ -175,6 +180,10 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
     r.probabilities = w.probabilities.data();
     r.residual = &w.fast->probability(a.residual);
     r.coins = &w.fast->probability(a.coins);
+    r.value_table = w.value_table;
+    r.probability_ids = w.integer_ids.data();
+    r.residual_id = a.residual;
+    r.coins_id = a.coins;
     sink(r);
   }
   return true;

@@ -62,6 +62,43 @@ struct ActionRecord {
   /// The action in GMP rationals when the exact path expanded the state
   /// (what a goal reads), nullptr on the integer path.
   const ExpandedAction* exact = nullptr;
+  /// On the integer path: the ids of the probabilities, the residual and the
+  /// coins in the value table of the workspace's integer generator, equal
+  /// ids for equal values, and that table's number (Workspace::value_table),
+  /// so that a consumer can map ids instead of comparing rationals.  0 (and
+  /// no ids) on the exact path.
+  std::uint64_t value_table = 0;
+  const std::uint32_t* probability_ids = nullptr;
+  std::uint32_t residual_id = 0, coins_id = 0;
+};
+
+/// A consumer's map from the ids of a workspace's value table
+/// (ActionRecord::value_table) to its own value ids, emptied when the table
+/// changes.
+class ValueIdCache {
+public:
+  /// The consumer's id of value `id` of table `table`, computed by
+  /// `make()` (from the value itself) when not cached.
+  template <class Make>
+  std::uint32_t get(std::uint64_t table, std::uint32_t id, Make make) {
+    if (table != table_) {
+      ids_.clear();
+      table_ = table;
+    }
+    if (id >= ids_.size()) ids_.resize(id + 1, kNone);
+    if (ids_[id] == kNone) ids_[id] = make();
+    return ids_[id];
+  }
+  /// Forgets everything (the consumer's ids were rolled back).
+  void clear() {
+    ids_.clear();
+    table_ = 0;
+  }
+
+private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::uint64_t table_ = 0;
+  std::vector<std::uint32_t> ids_;
 };
 
 /// The scratch of one worker: buffers reused from state to state, the
@@ -93,6 +130,11 @@ private:
   std::string state_bytes, encoding;
   std::vector<std::optional<StateId>> targets;
   std::vector<const Rational*> probabilities;  ///< of the action being recorded
+  std::vector<std::uint32_t> integer_ids;  ///< of the action being recorded (integer path)
+  /// The number of the integer generator's value table: a new one each time
+  /// `fast` is built, so ids of a released table are never mistaken for
+  /// those of the next (ActionRecord::value_table).
+  std::uint64_t value_table = 0;
   Rational coins;                              ///< of the action being recorded (exact path)
   std::vector<Patch> patches;
   IdTable patch_slots;

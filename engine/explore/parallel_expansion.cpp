@@ -124,7 +124,12 @@ void ParallelExpander::expand_one(Worker& wk, std::size_t w, StateId s) {
     for (std::size_t i = 0; i < a.count; ++i) {
       if (a.targets[i]) {
         wk.targets.push_back(*a.targets[i]);
-        wk.target_values.push_back(wk.local_value(*a.probabilities[i]));
+        // Mapped by the integer path's ids when it has them: comparing
+        // rationals in a map costs more than the rest of the successor.
+        wk.target_values.push_back(a.value_table != 0 ? wk.integer_values.get(a.value_table, a.probability_ids[i], [&] {
+          return wk.local_value(*a.probabilities[i]);
+        })
+                                                      : wk.local_value(*a.probabilities[i]));
       } else {
         b.escape = true;
         if (!escape) escape = Rational(0);
@@ -134,7 +139,11 @@ void ParallelExpander::expand_one(Worker& wk, std::size_t w, StateId s) {
     }
     b.count = static_cast<std::uint32_t>(wk.targets.size() - b.target_begin);
     if (escape) b.escape_value = wk.local_value(*escape);
-    b.coins_value = wk.local_value(a.coins != nullptr ? *a.coins : Rational(0));
+    if (a.value_table != 0) {
+      b.coins_value = wk.integer_values.get(a.value_table, a.coins_id, [&] { return wk.local_value(*a.coins); });
+    } else {
+      b.coins_value = wk.local_value(a.coins != nullptr ? *a.coins : Rational(0));
+    }
     wk.actions.push_back(b);
     if (!with_goal || st.goal || a.exact == nullptr) return;
     if (parent == nullptr) {

@@ -106,6 +106,7 @@ public:
     std::vector<Rational> values;
     std::map<Rational, std::uint32_t> value_ids;
     std::vector<std::uint32_t> global_value;
+    ValueIdCache integer_values;  ///< the integer path's value ids -> local ids
     std::uint32_t local_value(const Rational& v);
   };
   static constexpr std::uint32_t kNoValue = 0xffffffffu;

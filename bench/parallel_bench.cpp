@@ -1,0 +1,56 @@
+// The exploration on 1 and 2 threads (docs/performance.md, "Parallel
+// search"): successors per second of a blind search (Algorithm 1 with u around
+// the origin, 3 robots, the default extended proposals) and of a vision
+// search (Algorithm 2, 3 robots), each of at least 10^6 stored states.  The
+// scaling is the ratio of the two rates of one search; the outputs of both
+// runs are the same (tests/engine/explore/parallel_expansion_test.cpp).
+#include "algorithms/algorithm.hpp"
+#include "engine/explore/explorer.hpp"
+#include "engine/io/start.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace ascat;
+
+void explore_on_threads(benchmark::State& state, const AlgorithmSpec& spec) {
+  auto alg = make_algorithm(spec);
+  const Model model = alg->requirements().defaults;
+  SuccessorGenerator gen(model, *alg, ProposalOptions{}, Expansion{});
+  ExplorationLimits lim;
+  lim.max_states = static_cast<std::size_t>(state.range(0));
+  ProgressOptions prog;
+  prog.show = false;
+  Rng rng(1);
+  const Configuration start = make_start("together", spec.robots, model, rng);
+  const auto threads = static_cast<std::size_t>(state.range(1));
+  double successors = 0;
+  for (auto _ : state) {
+    Explorer ex(gen, Quotient::similarity, lim, prog, ArithmeticPath::integer_first, ParallelOptions{threads});
+    ex.explore(start);
+    successors += static_cast<double>(ex.stats().transitions);
+  }
+  state.counters["successors/s"] = benchmark::Counter(successors, benchmark::Counter::kIsRate);
+  state.counters["threads"] = static_cast<double>(threads);
+}
+
+void BM_ParallelBlindAlg1Periodic3(benchmark::State& state) {
+  explore_on_threads(state, {"alg1", {{"u", "periodic:1,0;-1/2,1;-1/2,-1"}}, 3});
+}
+void BM_ParallelVisionAlg2(benchmark::State& state) { explore_on_threads(state, {"alg2", {}, 3}); }
+
+BENCHMARK(BM_ParallelBlindAlg1Periodic3)
+    ->Args({2000000, 1})
+    ->Args({2000000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_ParallelVisionAlg2)
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+}  // namespace
