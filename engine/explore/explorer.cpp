@@ -290,6 +290,7 @@ std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& 
     // A worker's buffers are its own; nothing of the graph was touched.
     return StopReason::memory_limit;
   }
+  prefetch_end_ = last;
   while (cursor_ < last) {
     bool fallback = false;
     if (auto stop = commit_state(goal, fallback)) return stop;
@@ -309,6 +310,15 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
     // order in which a one-thread search inserts them, since a state's
     // successors are looked up in the same order by both and every state
     // before this one is committed already.
+    // The store's table is far larger than the cache: the slots of a state
+    // a few ahead are fetched now, so that its lookups find them there.
+    if (cursor_ + kPrefetchAhead < prefetch_end_) {
+      const BatchState& ahead = pool_->state(cursor_ + kPrefetchAhead);
+      const ParallelExpander::Worker& wa = pool_->worker(ahead.worker);
+      for (std::size_t i = ahead.created_begin; i < ahead.created_end; ++i) {
+        store_.prefetch(wa.created.encoding(static_cast<StateId>(i)));
+      }
+    }
     wk.resolved.resize(st.created_end, ParallelExpander::kProvisional);
     for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
       const std::string_view enc = wk.created.encoding(static_cast<StateId>(i));

@@ -192,6 +192,8 @@ private:
   ParallelOptions parallel_;
   std::unique_ptr<ParallelExpander> pool_;  ///< built on the first batch
   StateId next_progress_ = 0, next_reserve_ = 0;  ///< cursor of the next progress line, reserve update
+  StateId prefetch_end_ = 0;                      ///< the end of the batch being committed
+  static constexpr StateId kPrefetchAhead = 6;
   std::size_t robots_ = 0;
   Workspace work_;  ///< the one worker's scratch
   IntegerConfiguration decoded_;  ///< scratch of id_of()

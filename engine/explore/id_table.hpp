@@ -41,6 +41,11 @@ public:
     }
   }
 
+  /// Asks the processor to bring the slot of `hash` into the cache (a probe
+  /// soon after then does not wait for memory).  Cost: O(1), no effect on
+  /// the contents.
+  void prefetch(std::uint64_t hash) const { __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]); }
+
   /// The id at `slot` (kEmpty when empty).
   std::uint32_t at(std::size_t slot) const { return slots_[slot]; }
   /// Puts `id` into the empty slot that probe() returned.

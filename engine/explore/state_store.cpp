@@ -278,6 +278,8 @@ std::pair<StateId, bool> StateStore::insert(std::string_view e) {
   return {id, true};
 }
 
+void StateStore::prefetch(std::string_view e) const { slots_.prefetch(hash_bytes(e)); }
+
 std::optional<StateId> StateStore::find(std::string_view e) const {
   const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
   if (slots_.at(slot) == IdTable::kEmpty) return std::nullopt;

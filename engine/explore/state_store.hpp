@@ -69,6 +69,9 @@ public:
   std::pair<StateId, bool> insert(std::string_view encoding);
   /// The id of `encoding` when stored.
   std::optional<StateId> find(std::string_view encoding) const;
+  /// Brings the hash slot of `encoding` into the cache, for an insert() or
+  /// find() of it soon after (the explorer's commit of a parallel batch).
+  void prefetch(std::string_view encoding) const;
   std::string_view encoding(StateId id) const {
     return {reinterpret_cast<const char*>(arena_.data()) + offsets_[id], offsets_[id + 1] - offsets_[id]};
   }
