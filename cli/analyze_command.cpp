@@ -7,11 +7,13 @@
 #include "cli/common_options.hpp"
 #include "cli/game_options.hpp"
 #include "engine/io/json_io.hpp"
+#include "engine/io/monitor.hpp"
 #include "engine/io/start.hpp"
 #include "engine/search/game_analysis.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -229,6 +231,8 @@ int run_analyze(const std::vector<std::string>& args) {
     const SigintScope sigint;
     o = run_analysis(c.request);
   }
+  // The peak of the whole run, read just before the report.
+  o.peak_memory_bytes = std::max(o.peak_memory_bytes, peak_resident_bytes());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_command).count();
   if (c.json) print_json(c, o);
   else print_text(c, o, seconds);

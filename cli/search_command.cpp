@@ -8,6 +8,7 @@
 #include "engine/export/game_exports.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/file_io.hpp"
+#include "engine/io/monitor.hpp"
 #include "engine/io/start.hpp"
 #include "engine/search/search.hpp"
 #include "geometry/errors.hpp"
@@ -15,6 +16,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -484,6 +486,9 @@ int run_search(const std::vector<std::string>& args) {
   }
   if (o.findings.witness && outputs.has("--witness")) outputs.stage("--witness", o.findings.witness->document.dump(2) + "\n");
   outputs.commit();
+  // The peak of the whole run, the analysis, the certificate and the files
+  // written included: read now, just before the report.
+  o.peak_memory_bytes = std::max(o.peak_memory_bytes, peak_resident_bytes());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_command).count();
   if (c.json) print_json(c, o, exports, seconds);
   else print_text(c, o, exports, seconds);

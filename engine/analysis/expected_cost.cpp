@@ -89,7 +89,7 @@ bool evaluate(const GameGraph& g, const Collapsed& cg, const std::vector<double>
 }  // namespace
 
 ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, const std::vector<std::uint32_t>& cost,
-                           const std::vector<Rational>& cost_values) {
+                           const std::vector<Rational>& cost_values, std::size_t threads) {
   assert(g.quantitative());
   assert(apart.size() == g.states());
   assert(cost.size() == g.actions.size());
@@ -103,7 +103,7 @@ ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, c
   // fair scheduler (exactly: the costs are compared with 0 in rationals).
   std::vector<bool> inside(n);
   for (StateId s = 0; s < n; ++s) inside[s] = !apart[s];
-  const EndComponents ec = end_components(g, inside);
+  const EndComponents ec = end_components(g, inside, EndComponentOptions{threads});
   admit_allocation(n * (sizeof(std::uint32_t) + 1));
   std::vector<std::uint32_t> comp(n, kNone);
   std::vector<Trap> trap(n, Trap::none);

@@ -54,7 +54,7 @@ struct ExpectedCost {
 /// g.initial without APART is explored and no action there escapes,
 /// otherwise the status is not_available.
 /// The cost of action a is cost_values[cost[a]]: indexes into a table of
-/// distinct values, as the graph keeps its coins (g.action_coins, g.values),
+/// distinct values, as the graph keeps its coins (g.coin_ids(), g.values),
 /// so that millions of actions need no rational each.
 /// Preconditions: g.quantitative(); apart.size() == g.states();
 /// cost.size() == g.actions.size(); every index below cost_values.size(),
@@ -63,7 +63,8 @@ struct ExpectedCost {
 /// value iteration (at most 1000 sweeps) and a few sparse LU factorisations
 /// of the collapsed game; memory admitted through the installed StopSignal,
 /// which the loops poll.
+/// `threads`: of the end-component analysis (EndComponentOptions::threads).
 ExpectedCost expected_cost(const GameGraph& g, const std::vector<bool>& apart, const std::vector<std::uint32_t>& cost,
-                           const std::vector<Rational>& cost_values);
+                           const std::vector<Rational>& cost_values, std::size_t threads = 1);
 
 }  // namespace ascat

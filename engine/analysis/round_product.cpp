@@ -1,6 +1,7 @@
 #include "engine/analysis/round_product.hpp"
 
 #include "algorithms/distribution.hpp"
+#include "engine/io/monitor.hpp"
 
 #include <cassert>
 #include <map>
@@ -33,6 +34,7 @@ RoundProduct round_product(const GameGraph& g, const std::vector<bool>& apart, c
   h.robots = g.robots;
   h.initial = 0;
   h.values = g.values;
+  h.value_pairs = g.value_pairs;
   h.explored.clear();
   std::vector<std::uint32_t> memory;  // per product state
   std::unordered_map<std::uint64_t, StateId> ids;
@@ -89,9 +91,13 @@ RoundProduct round_product(const GameGraph& g, const std::vector<bool>& apart, c
           h.target_probability.push_back(g.target_probability[t]);
         }
         h.actions.push_back(info);
-        h.action_escape.push_back(g.action_escape[a]);
-        h.action_coins.push_back(g.action_coins[a]);
-        h.target_begin.push_back(h.targets.size());
+        h.action_values.push_back(g.action_values[a]);
+        // The graph's offsets are 32-bit; a product past them (tens of
+        // GiB) stops as the memory limit does, never with a wrapped offset.
+        if (h.targets.size() > kMaxGraphOffset || h.actions.size() >= kMaxGraphOffset) {
+          throw LimitReached(StopReason::memory_limit);
+        }
+        h.target_begin.push_back(static_cast<GraphOffset>(h.targets.size()));
         auto it = round_ids.find(ends);
         if (it == round_ids.end()) {
           it = round_ids.emplace(ends, static_cast<std::uint32_t>(p.round_values.size())).first;
@@ -100,7 +106,7 @@ RoundProduct round_product(const GameGraph& g, const std::vector<bool>& apart, c
         p.rounds.push_back(it->second);
       }
     }
-    h.action_begin.push_back(h.actions.size());
+    h.action_begin.push_back(static_cast<GraphOffset>(h.actions.size()));
   }
   h.collision.assign(p.base.size(), false);
   for (std::size_t i = 0; i < p.base.size(); ++i) h.collision[i] = g.collision.size() > p.base[i] && g.collision[p.base[i]];

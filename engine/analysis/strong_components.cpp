@@ -28,7 +28,7 @@ void StrongComponents::push(const CompactAdjacency& g, std::uint32_t v) {
   index_[v] = low_[v] = counter_++;
   push_admitted(stack_, v);
   on_stack_[v] = true;
-  const std::uint64_t a = g.action_begin[v];
+  const GraphOffset a = g.action_begin[v];
   push_admitted(frames_, Frame{v, a, a < g.action_begin[v + 1] ? g.target_begin[a] : 0});
 }
 
@@ -50,7 +50,7 @@ std::uint32_t StrongComponents::run(const CompactAdjacency& g, const SccScope& s
     while (!frames_.empty()) {
       Frame& f = frames_.back();
       const std::uint32_t v = f.v;
-      const std::uint64_t end = g.action_begin[v + 1];
+      const GraphOffset end = g.action_begin[v + 1];
       bool descended = false;
       while (f.a < end) {
         if ((kept != nullptr && !(*kept)[f.a]) || f.t >= g.target_begin[f.a + 1]) {

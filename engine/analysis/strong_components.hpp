@@ -7,6 +7,8 @@
 /// certificate writer and the certificate checker all use it.  Graph
 /// algorithms only: no numerics, no explorer.
 
+#include "engine/analysis/game_graph.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,8 +20,8 @@ namespace ascat {
 /// action a the targets targets[target_begin[a]] .. targets[target_begin[a + 1] - 1],
 /// and there is an edge v -> w for every target w of every action of v.
 struct CompactAdjacency {
-  const std::vector<std::uint64_t>& action_begin;  ///< size vertices + 1, starts with 0
-  const std::vector<std::uint64_t>& target_begin;  ///< size actions + 1, starts with 0
+  const std::vector<GraphOffset>& action_begin;  ///< size vertices + 1, starts with 0
+  const std::vector<GraphOffset>& target_begin;  ///< size actions + 1, starts with 0
   const std::vector<std::uint32_t>& targets;       ///< vertex numbers below vertices()
 
   std::size_t vertices() const { return action_begin.size() - 1; }
@@ -28,13 +30,13 @@ struct CompactAdjacency {
 /// An owned CompactAdjacency, built vertex by vertex: the targets of an
 /// action, then end_action(); the actions of a vertex, then end_vertex().
 struct ActionGraph {
-  std::vector<std::uint64_t> action_begin{0};
-  std::vector<std::uint64_t> target_begin{0};
+  std::vector<GraphOffset> action_begin{0};
+  std::vector<GraphOffset> target_begin{0};
   std::vector<std::uint32_t> targets;
 
   void add_target(std::uint32_t w) { targets.push_back(w); }
-  void end_action() { target_begin.push_back(targets.size()); }
-  void end_vertex() { action_begin.push_back(target_begin.size() - 1); }
+  void end_action() { target_begin.push_back(static_cast<GraphOffset>(targets.size())); }
+  void end_vertex() { action_begin.push_back(static_cast<GraphOffset>(target_begin.size() - 1)); }
   CompactAdjacency view() const { return {action_begin, target_begin, targets}; }
 };
 
@@ -71,8 +73,8 @@ public:
 private:
   struct Frame {
     std::uint32_t v;
-    std::uint64_t a;  ///< the next action of v to look at
-    std::uint64_t t;  ///< the next target of action a
+    GraphOffset a;  ///< the next action of v to look at
+    GraphOffset t;  ///< the next target of action a
   };
   void push(const CompactAdjacency& g, std::uint32_t v);
 

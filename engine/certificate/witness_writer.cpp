@@ -46,7 +46,7 @@ bool strongly_connected(const GameGraph& g, const Choice& ch) {
 /// Reverse breadth-first distances to `target` over the kept actions of the
 /// component ("some outcome gets closer").
 std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndComponents& ec,
-                                            const std::vector<StateId>& states, StateId target) {
+                                            const ComponentList::View& states, StateId target) {
   std::map<StateId, std::vector<StateId>> preds;
   for (StateId s : states) {
     poll_stop();
@@ -77,7 +77,7 @@ std::map<StateId, std::size_t> distances_to(const GameGraph& g, const EndCompone
 /// state each target is reached with positive probability through listed
 /// actions, so the listing is strongly connected; c reaches everything
 /// listed by construction.  At most robots + 2 actions per state.
-Choice minimise(const GameGraph& g, const EndComponents& ec, const std::vector<StateId>& states) {
+Choice minimise(const GameGraph& g, const EndComponents& ec, const ComponentList::View& states) {
   // Each distance map and the predecessor lists take about 160 bytes per
   // state of the component; one map per target (robots + 1) is alive.
   admit_allocation((g.robots + 2) * states.size() * 160);
@@ -209,7 +209,7 @@ void measure_loop_scale(const ScaledEdges& edges, StateId root, Witness& w) {
 /// when it is closed and strongly connected (w.minimised), else every kept
 /// action of the component.
 Choice choose(const GameGraph& g, const EndComponents& ec, std::size_t component, Witness& w) {
-  const std::vector<StateId>& states = ec.components[component];
+  const ComponentList::View states = ec.components[component];
   Choice ch = minimise(g, ec, states);
   w.minimised = strongly_connected(g, ch);
   if (w.minimised) return ch;

@@ -5,32 +5,79 @@
 #include "geometry/errors.hpp"
 #include "geometry/text_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <new>
 #include <type_traits>
 
 namespace ascat {
 
+namespace {
+
+/// Vectors below this size grow by doubling; larger ones at once to the
+/// size the search is projected to reach.
+constexpr std::size_t kLargeVector = std::size_t{1} << 24;
+
 template <class V>
-void Explorer::admit_growth(const V& v, std::size_t extra) {
+std::size_t bytes_of(std::size_t elements) {
+  if constexpr (std::is_same_v<typename V::value_type, bool>) {
+    return elements / 8 + 1;
+  } else {
+    return elements * sizeof(typename V::value_type);
+  }
+}
+
+}  // namespace
+
+template <class V>
+void Explorer::admit_growth(V& v, std::size_t extra, bool per_state) {
+  if (v.size() + extra <= v.capacity()) return;
   // A vector that must grow doubles: the new block is what the process
   // will need more (the old one is already resident, and freed after the
   // copy), so that is what the monitor is asked for, before the
   // reallocation rather than after it.
-  if (monitor_ == nullptr || v.size() + extra <= v.capacity()) return;
   const std::size_t grown = std::max(2 * v.capacity(), v.size() + extra);
-  if constexpr (std::is_same_v<typename V::value_type, bool>) {
-    monitor_->admit(grown / 8 + 1);
-  } else {
-    monitor_->admit(grown * sizeof(typename V::value_type));
+  if (monitor_ != nullptr) monitor_->admit(bytes_of<V>(grown));
+  // A large vector is given the capacity the search is projected to need
+  // at the end (from --max-states and the elements per state so far, with
+  // a quarter more), when that is more than a doubling.  The part not yet
+  // written is address space only (the allocator maps a large block page
+  // by page as it is touched), so this costs no resident memory, and it
+  // spares the later doublings, each of which holds the old and the new
+  // block at once while it copies -- at 10^7 states, hundreds of MiB at a
+  // time.  The growth within that capacity is seen by the monitor's
+  // watchdog, as every other allocation is.  When the address space is
+  // refused, the vector doubles.
+  if (bytes_of<V>(grown) >= kLargeVector) {
+    const std::size_t states = std::max<std::size_t>(1, per_state ? store_.size() : stats_.expanded);
+    const std::size_t cap = std::min<std::size_t>(limits_.max_states, kMaxGraphOffset);
+    const double per = static_cast<double>(v.size() + extra) / static_cast<double>(states);
+    const double projected = std::min(per * 1.25 * static_cast<double>(cap) + 1024, static_cast<double>(kMaxGraphOffset) + 2);
+    if (projected > static_cast<double>(grown)) {
+      try {
+        v.reserve(static_cast<std::size_t>(projected));
+        return;
+      } catch (const std::bad_alloc&) {
+      }
+    }
   }
+  v.reserve(grown);
 }
 
 template <class V>
-void Explorer::reserve_growth(V& v, std::size_t needed) {
+void Explorer::reserve_growth(V& v, std::size_t needed, bool per_state) {
   if (needed <= v.capacity()) return;
-  admit_growth(v, needed - v.size());
-  v.reserve(std::max(2 * v.capacity(), needed));
+  admit_growth(v, needed - v.size(), per_state);
+}
+
+std::size_t Explorer::depth_of(StateId id) const {
+  return static_cast<std::size_t>(std::upper_bound(level_begin_.begin(), level_begin_.end(), id) - level_begin_.begin()) - 1;
+}
+
+void Explorer::add_depth(StateId id) {
+  // The new state is one deeper than the cursor; it starts that depth when
+  // it is the first state there.
+  if (depth_of(cursor_) + 1 == level_begin_.size()) level_begin_.push_back(id);
 }
 
 std::uint32_t Explorer::value_id(const Rational& v) {
@@ -45,17 +92,34 @@ std::uint32_t Explorer::value_id(const Rational& v) {
   return id;
 }
 
+std::uint32_t Explorer::pair_id(ActionValues v) {
+  // As few as the values: most actions escape nothing and a game has few
+  // distinct expected coins.
+  if (const auto it = pair_ids_.find(v); it != pair_ids_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(graph_.value_pairs.size());
+  pair_ids_.emplace(v, id);
+  graph_.value_pairs.push_back(v);
+  return id;
+}
+
 void Explorer::index_values() {
   value_ids_.clear();
   for (std::size_t i = 0; i < graph_.values.size(); ++i) value_ids_.emplace(graph_.values[i], static_cast<std::uint32_t>(i));
+  pair_ids_.clear();
+  for (std::size_t i = 0; i < graph_.value_pairs.size(); ++i) pair_ids_.emplace(graph_.value_pairs[i], static_cast<std::uint32_t>(i));
 }
 
 void Explorer::record(const ActionRecord& a) {
+  // The graph's offsets are 32-bit: a state that would pass that many
+  // actions or targets is rolled back and the search stops as at
+  // --max-states (a stop like any limit's, never a wrapped offset).
+  if (graph_.targets.size() + a.count > kMaxGraphOffset || graph_.actions.size() + 1 >= kMaxGraphOffset) {
+    throw LimitReached(StopReason::max_states);
+  }
   admit_growth(graph_.targets, a.count);
   admit_growth(graph_.target_probability, a.count);
   admit_growth(graph_.actions, 1);
-  admit_growth(graph_.action_escape, 1);
-  admit_growth(graph_.action_coins, 1);
+  admit_growth(graph_.action_values, 1);
   admit_growth(graph_.target_begin, 1);
   ActionInfo info;
   info.robot = static_cast<std::uint16_t>(a.robot);
@@ -80,9 +144,9 @@ void Explorer::record(const ActionRecord& a) {
     }
   }
   graph_.actions.push_back(info);
-  graph_.action_escape.push_back(escape ? value_id(*escape) : 0);
-  graph_.action_coins.push_back(value_id(a.coins != nullptr ? *a.coins : Rational(0)));
-  graph_.target_begin.push_back(graph_.targets.size());
+  const std::uint32_t escape_id = escape ? value_id(*escape) : 0;
+  graph_.action_values.push_back(pair_id({escape_id, value_id(a.coins != nullptr ? *a.coins : Rational(0))}));
+  graph_.target_begin.push_back(static_cast<GraphOffset>(graph_.targets.size()));
   stats_.transitions += a.count;
   if (a.truncated) ++stats_.truncated_actions;
 }
@@ -95,7 +159,7 @@ std::vector<ExpandedAction> Explorer::expand_stored(StateId id) const {
 void Explorer::pad_graph() {
   while (graph_.explored.size() < store_.size()) {
     graph_.explored.push_back(false);
-    graph_.action_begin.push_back(graph_.actions.size());
+    graph_.action_begin.push_back(static_cast<GraphOffset>(graph_.actions.size()));
   }
 }
 
@@ -106,7 +170,7 @@ void Explorer::start_from(const Configuration& start) {
   index_values();
   store_ = StateStore{};
   stats_ = ExplorationStats{};
-  depth_.clear();
+  level_begin_.assign(1, 0);
   cursor_ = 0;
   store_full_ = false;
   next_probe_ = 1024;
@@ -119,7 +183,6 @@ void Explorer::start_from(const Configuration& start) {
   std::string enc;
   encode_configuration(s0.configuration, enc);
   store_.insert(enc);
-  depth_.push_back(0);
   graph_.collision.push_back(has_collision(s0.configuration));
 }
 
@@ -142,7 +205,7 @@ std::size_t Explorer::analysis_reserve() const {
   // unexpanded states, the end-component analysis and the breadth-first
   // search of a certificate's or a path's prefix.
   const std::size_t states = store_.size(), actions = graph_.actions.size();
-  const std::size_t padding = (states - std::min<std::size_t>(states, stats_.expanded)) * sizeof(std::uint64_t);
+  const std::size_t padding = (states - std::min<std::size_t>(states, stats_.expanded)) * sizeof(GraphOffset);
   return padding + end_components_bytes(states, actions);
 }
 
@@ -154,8 +217,8 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
     return std::nullopt;
   }
   if (const std::size_t grow = store_.insert_growth(enc.size())) monitor_->admit(grow);
-  admit_growth(depth_, 1);
-  admit_growth(graph_.collision, 1);
+  admit_growth(level_begin_, 1);
+  admit_growth(graph_.collision, 1, true);
   // finish() pads the graph to the store's size; the room for that is
   // taken now, while an allocation failure is still a state's (rolled
   // back as the memory limit), so that padding a search the memory limit
@@ -163,7 +226,7 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
   reserve_growth(graph_.explored, store_.size() + 1);
   reserve_growth(graph_.action_begin, store_.size() + 2);
   const StateId id = store_.insert(enc).first;
-  depth_.push_back(depth_[cursor_] + 1);
+  add_depth(id);
   // Collisions are read from the integers when the encoding has them (it
   // nearly always has), without building GMP rationals.
   if (decode_integer_configuration(enc, robots_, decoded_)) {
@@ -179,21 +242,23 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
 }
 
 Explorer::Mark Explorer::mark() const {
-  return {store_.size(), graph_.actions.size(), graph_.targets.size(), graph_.values.size(), stats_.transitions, stats_.dropped,
+  return {store_.size(), graph_.actions.size(), graph_.targets.size(), graph_.values.size(), graph_.value_pairs.size(),
+          stats_.transitions, stats_.dropped,
           stats_.truncated_actions, stats_.max_depth_reached, work_.integer_states, work_.exact_fallbacks,
           store_full_};
 }
 
 void Explorer::rollback(const Mark& m) {
   store_.truncate(m.states);
-  depth_.resize(m.states);
+  while (level_begin_.back() >= m.states) level_begin_.pop_back();
   graph_.collision.resize(m.states);
   graph_.actions.resize(m.actions);
   graph_.target_begin.resize(m.actions + 1);
   graph_.targets.resize(m.targets);
   graph_.target_probability.resize(m.targets);
-  graph_.action_escape.resize(m.actions);
-  graph_.action_coins.resize(m.actions);
+  graph_.action_values.resize(m.actions);
+  for (std::size_t i = m.pairs; i < graph_.value_pairs.size(); ++i) pair_ids_.erase(graph_.value_pairs[i]);
+  graph_.value_pairs.resize(m.pairs);
   // Values first met in the rolled-back state leave the table too: a
   // resumed search meets them again in the same order, as an uninterrupted
   // one does.
@@ -218,7 +283,7 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
     // reached there rolls back what this state added, so that the graph
     // only ever holds wholly expanded states.
     monitor_->poll();
-    stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_[cursor_]);
+    stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_of(cursor_));
     const Configuration* parent = nullptr;
     Configuration exact_parent;
     generator_.expand(store_.encoding(cursor_), robots_, [this](const std::string& e) { return id_of(e); },
@@ -231,8 +296,8 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
                         }
                         reached = goal(*parent, *a.exact);
                       });
-    admit_growth(graph_.action_begin, 1);
-    admit_growth(graph_.explored, 1);
+    admit_growth(graph_.action_begin, 1, true);
+    admit_growth(graph_.explored, 1, true);
   } catch (const LimitReached& e) {
     rollback(before);
     return e.reason();
@@ -242,7 +307,7 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
     rollback(before);
     return StopReason::memory_limit;
   }
-  graph_.action_begin.push_back(graph_.actions.size());
+  graph_.action_begin.push_back(static_cast<GraphOffset>(graph_.actions.size()));
   graph_.explored.push_back(true);
   ++stats_.expanded;
   ++cursor_;
@@ -325,7 +390,7 @@ void Explorer::run(const Goal& goal, const Probe& probe) {
       // successors that are dropped, at full cost.  Stop here and leave the
       // frontier unexplored.
       stop = StopReason::max_states;
-    } else if (depth_[cursor_] >= limits_.max_depth) {
+    } else if (depth_of(cursor_) >= limits_.max_depth) {
       // Breadth-first: every later state is at least as deep.
       stop = StopReason::max_depth;
     } else {
@@ -383,10 +448,10 @@ void Explorer::save(CheckpointWriter& out) const {
   out.u64(work_.integer_states);
   out.u64(work_.exact_fallbacks);
   store_.save(out);
-  out.raw_vector(depth_);
+  out.raw_vector(level_begin_);
   out.bits(graph_.collision);
   out.u64(expanded + 1);
-  out.raw(graph_.action_begin.data(), (expanded + 1) * sizeof(std::uint64_t));
+  out.raw(graph_.action_begin.data(), (expanded + 1) * sizeof(GraphOffset));
   std::vector<std::uint32_t> packed;
   packed.reserve(std::min<std::size_t>(graph_.actions.size(), 1 << 16));
   out.u64(graph_.actions.size());
@@ -402,8 +467,15 @@ void Explorer::save(CheckpointWriter& out) const {
   out.raw_vector(graph_.target_begin);
   out.raw_vector(graph_.targets);
   out.raw_vector(graph_.target_probability);
-  out.raw_vector(graph_.action_escape);
-  out.raw_vector(graph_.action_coins);
+  out.raw_vector(graph_.action_values);
+  static_assert(sizeof(ActionValues) == 2 * sizeof(std::uint32_t), "pairs are written as two 32-bit words");
+  std::vector<std::uint32_t> pairs;
+  pairs.reserve(2 * graph_.value_pairs.size());
+  for (const ActionValues& v : graph_.value_pairs) {
+    pairs.push_back(v.escape);
+    pairs.push_back(v.coins);
+  }
+  out.raw_vector(pairs);
   // The exact values as text (format_rational), one string each.
   out.u64(graph_.values.size());
   for (const Rational& v : graph_.values) out.str(format_rational(v));
@@ -431,9 +503,9 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   store_.load(in);
   const std::size_t n = store_.size();
   if (n == 0 || store_.encoding(0) != first) inconsistent("another start configuration");
-  depth_ = in.raw_vector<std::uint32_t>(n);
+  level_begin_ = in.raw_vector<StateId>(n);
   graph_.collision = in.bits(n);
-  graph_.action_begin = in.raw_vector<std::uint64_t>(n + 1);
+  graph_.action_begin = in.raw_vector<GraphOffset>(n + 1);
   const std::size_t actions = in.u64();
   graph_.actions.clear();
   graph_.actions.reserve(actions);
@@ -446,11 +518,14 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
     }
     i += chunk;
   }
-  graph_.target_begin = in.raw_vector<std::uint64_t>(actions + 1);
+  graph_.target_begin = in.raw_vector<GraphOffset>(actions + 1);
   graph_.targets = in.raw_vector<std::uint32_t>(std::numeric_limits<std::size_t>::max() / 8);
   graph_.target_probability = in.raw_vector<std::uint32_t>(graph_.targets.size());
-  graph_.action_escape = in.raw_vector<std::uint32_t>(actions);
-  graph_.action_coins = in.raw_vector<std::uint32_t>(actions);
+  graph_.action_values = in.raw_vector<std::uint32_t>(actions);
+  const std::vector<std::uint32_t> pairs = in.raw_vector<std::uint32_t>(2 * (actions + 1));
+  if (pairs.size() % 2 != 0) inconsistent("action values");
+  graph_.value_pairs.clear();
+  for (std::size_t i = 0; i < pairs.size(); i += 2) graph_.value_pairs.push_back({pairs[i], pairs[i + 1]});
   const std::size_t values = in.u64();
   if (values == 0 || values > graph_.targets.size() + 2 * actions + 1) inconsistent("values");
   graph_.values.clear();
@@ -463,10 +538,10 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   }
   if (graph_.values[0] != 0) inconsistent("values");
   index_values();
-  if (value_ids_.size() != values) inconsistent("values");
+  if (value_ids_.size() != values || pair_ids_.size() != graph_.value_pairs.size()) inconsistent("values");
   // The invariants every later step relies on, so that nothing past this
   // point can read out of bounds.
-  if (depth_.size() != n || graph_.collision.size() != n) inconsistent("per-state arrays");
+  if (graph_.collision.size() != n) inconsistent("per-state arrays");
   if (expanded > n || cursor_ != expanded || graph_.action_begin.size() != expanded + 1) inconsistent("cursor");
   if (graph_.action_begin.front() != 0 || graph_.action_begin.back() != actions) inconsistent("action ranges");
   for (std::size_t i = 0; i < expanded; ++i) {
@@ -480,15 +555,15 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
     if (graph_.target_begin[i] > graph_.target_begin[i + 1]) inconsistent("target ranges");
   }
   for (StateId t : graph_.targets) if (t >= n) inconsistent("target");
-  if (graph_.target_probability.size() != graph_.targets.size() || graph_.action_escape.size() != actions ||
-      graph_.action_coins.size() != actions) {
+  if (graph_.target_probability.size() != graph_.targets.size() || graph_.action_values.size() != actions) {
     inconsistent("probabilities");
   }
-  for (const auto* ids : {&graph_.target_probability, &graph_.action_escape, &graph_.action_coins}) {
-    for (std::uint32_t v : *ids) if (v >= values) inconsistent("probabilities");
-  }
-  for (std::size_t i = 1; i < n; ++i) {
-    if (depth_[i] < depth_[i - 1]) inconsistent("depths");
+  for (std::uint32_t v : graph_.target_probability) if (v >= values) inconsistent("probabilities");
+  for (const ActionValues& v : graph_.value_pairs) if (v.escape >= values || v.coins >= values) inconsistent("action values");
+  for (std::uint32_t v : graph_.action_values) if (v >= graph_.value_pairs.size()) inconsistent("action values");
+  if (level_begin_.empty() || level_begin_[0] != 0) inconsistent("depths");
+  for (std::size_t i = 1; i < level_begin_.size(); ++i) {
+    if (level_begin_[i] <= level_begin_[i - 1] || level_begin_[i] >= n) inconsistent("depths");
   }
   if (n > limits_.max_states) inconsistent("more states than --max-states");
   graph_.explored.assign(expanded, true);

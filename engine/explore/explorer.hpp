@@ -51,7 +51,7 @@ struct ExplorationStats {
   std::size_t truncated_actions = 0; ///< computes whose distribution was cut by --max-outcomes
   std::size_t max_depth_reached = 0;
   double seconds = 0;                ///< this search's, over all the runs that resumed it
-  std::size_t peak_rss_bytes = 0;    ///< of the process when the search ended
+  std::size_t peak_rss_bytes = 0;    ///< of the process when the search ended (before any analysis)
   std::size_t store_bytes = 0;
   StopReason stop = StopReason::complete;
   std::size_t unexplored() const { return (states - expanded) + dropped; }
@@ -123,7 +123,7 @@ public:
 private:
   /// What a state adds, to be rolled back when a limit stops its expansion.
   struct Mark {
-    std::size_t states, actions, targets, values, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
+    std::size_t states, actions, targets, values, pairs, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
     bool store_full;
   };
   void start_from(const Configuration& start);
@@ -142,20 +142,29 @@ private:
   void rollback(const Mark& m);
   void finish(StopReason stop);
   void pad_graph();
-  /// Throws LimitReached(memory_limit) when growing `v` by `extra`
-  /// elements would reallocate past the memory limit.
+  /// Gives `v` room for `extra` more elements when it has none: throws
+  /// LimitReached(memory_limit) when the reallocation would pass the
+  /// memory limit, else reallocates (see the .cpp for how much).
+  /// `per_state` says whether `v` grows with the stored states (else with
+  /// the expanded ones).
   template <class V>
-  void admit_growth(const V& v, std::size_t extra);
-  /// Gives `v` a capacity of at least `needed` (doubling), admitted first.
+  void admit_growth(V& v, std::size_t extra, bool per_state = false);
+  /// Gives `v` a capacity of at least `needed`, admitted first.
   template <class V>
-  void reserve_growth(V& v, std::size_t needed);
+  void reserve_growth(V& v, std::size_t needed, bool per_state = true);
+  /// The depth of stored state `id`, and the depth of a new state, one
+  /// deeper than the cursor's.
+  std::size_t depth_of(StateId id) const;
+  void add_depth(StateId id);
   /// Memory the analysis of the graph will need (kept free by the monitor).
   std::size_t analysis_reserve() const;
   /// Appends one action with its targets to the graph and the statistics.
   void record(const ActionRecord& a);
   /// The index of `v` in graph_.values, appended when new.
   std::uint32_t value_id(const Rational& v);
-  /// Rebuilds value_ids_ from graph_.values (after a restore).
+  /// The index of (escape, coins) in graph_.value_pairs, appended when new.
+  std::uint32_t pair_id(ActionValues v);
+  /// Rebuilds value_ids_ and pair_ids_ from the graph (after a restore).
   void index_values();
 
   NextStateGenerator generator_;
@@ -167,10 +176,14 @@ private:
   StateStore store_;
   GameGraph graph_;
   std::map<Rational, std::uint32_t> value_ids_;  ///< graph_.values -> index
+  std::map<ActionValues, std::uint32_t> pair_ids_;  ///< graph_.value_pairs -> index
   ExplorationStats stats_;
   Similarity start_map_;
   // The breadth-first search between two states (what save() writes).
-  std::vector<std::uint32_t> depth_;  ///< per stored state
+  /// The first state of each depth: ids are handed out breadth-first, so
+  /// depths never decrease along the ids and this is all that needs to be
+  /// kept of them (4 bytes per depth instead of 4 per state).
+  std::vector<StateId> level_begin_;
   StateId cursor_ = 0;                ///< the next state to expand
   bool store_full_ = false;           ///< a successor was dropped by --max-states
   std::size_t next_probe_ = 1024;     ///< expanded states at the next probe

@@ -213,7 +213,7 @@ GameDot write_game_dot(const Explorer& ex, const EndComponents& ec, std::size_t 
   const GameGraph& g = ex.graph();
   if (component >= ec.components.size()) throw std::logic_error("write_game_dot: no such end component");
   DotBuilder b(ex, o);
-  const std::vector<StateId>& states = ec.components[component];
+  const ComponentList::View states = ec.components[component];
   // States first, in id order, so that the nodes are listed as the
   // component is; then each state's kept actions in the game's order.
   for (StateId s : states) b.state(s);

@@ -31,7 +31,7 @@
 namespace ascat {
 
 /// Bumped whenever the payload's layout changes.
-inline constexpr std::uint32_t kCheckpointFormat = 2;
+inline constexpr std::uint32_t kCheckpointFormat = 3;
 
 /// The file a checkpoint directory holds.
 std::string checkpoint_file(const std::string& dir);

@@ -125,7 +125,7 @@ AnalysisOutcome run_analysis(const AnalysisRequest& r) {
       }
       if (wants(r.measure, Measure::coins)) {
         phase = "coins";
-        out.coins = expected_cost(g, facts.apart, g.action_coins, g.values);
+        out.coins = expected_cost(g, facts.apart, g.coin_ids(), g.values, r.threads);
       }
       if (wants(r.measure, Measure::rounds)) {
         phase = "rounds";
@@ -142,13 +142,13 @@ AnalysisOutcome run_analysis(const AnalysisRequest& r) {
           // the product, up to 3^robots times larger, is built only when a
           // finite value is to be computed.
           const ExpectedCost qualitative =
-              expected_cost(g, facts.apart, std::vector<std::uint32_t>(g.actions.size(), 0), {Rational(0)});
+              expected_cost(g, facts.apart, std::vector<std::uint32_t>(g.actions.size(), 0), {Rational(0)}, r.threads);
           if (qualitative.status != CostStatus::finite) {
             out.rounds = qualitative;
           } else {
             const RoundProduct p = round_product(g, facts.apart, facts.idle);
             out.round_states = p.graph.states();
-            out.rounds = expected_cost(p.graph, p.apart, p.rounds, p.round_values);
+            out.rounds = expected_cost(p.graph, p.apart, p.rounds, p.round_values, r.threads);
           }
         }
       }

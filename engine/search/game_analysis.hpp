@@ -39,6 +39,9 @@ struct AnalysisRequest {
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::size_t horizon = 20;
   Measure measure = Measure::all;
+  /// Threads of the end-component analyses (EndComponentOptions::threads);
+  /// the result is the same for any number.
+  std::size_t threads = 1;
 };
 
 struct AnalysisOutcome {

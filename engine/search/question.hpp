@@ -44,6 +44,7 @@ struct AnalysisInput {
   const Model& model;
   const Algorithm& algorithm;
   const Explorer::Goal& goal;  ///< the question's goal for this start (null for none)
+  std::size_t threads = 1;     ///< of the end-component analysis (EndComponentOptions::threads)
 };
 
 /// Where a question's additions go in the report.  The order of the report

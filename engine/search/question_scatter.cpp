@@ -39,7 +39,7 @@ public:
     // answer stands even if a limit stops the analysis of the whole graph.
     found.counterexample = st.stop == StopReason::goal;
     found.phase = "analysis";
-    const EndComponents ec = end_components(g);
+    const EndComponents ec = end_components(g, EndComponentOptions{in.threads});
     found.end_components = ec.components.size();
     for (std::size_t i = 0; i < found.end_components; ++i) found.good_end_components += is_good_component(g, ec, i);
     found.analysed = true;

@@ -338,7 +338,7 @@ SearchOutcome SearchRun::analyse() {
   if (limit_stop_ != StopReason::time_limit && limit_stop_ != StopReason::interrupted) {
     const StopScope scope(monitor_.get());
     try {
-      r_.question->analyse(AnalysisInput{ex, r_.start, r_.model, *r_.algorithm, goal_}, out.findings);
+      r_.question->analyse(AnalysisInput{ex, r_.start, r_.model, *r_.algorithm, goal_, r_.analysis_threads}, out.findings);
     } catch (const LimitReached& e) {
       stop = e.reason();
       out.stopped_in = out.findings.phase;

@@ -61,6 +61,9 @@ struct SearchRequest {
   /// before a resume.
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   CheckpointOptions checkpoint;
+  /// Threads of the end-component analysis after the search
+  /// (EndComponentOptions::threads); the result is the same for any number.
+  std::size_t analysis_threads = 1;
   /// Optional: called once, at the end of the run, with the last search's
   /// explorer and what the question's analysis found -- also when a limit
   /// (states, depth, time, memory, Ctrl-C) stopped the search or the

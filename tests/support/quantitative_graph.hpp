@@ -44,8 +44,7 @@ struct QuantitativeBuilder {
         g.target_probability.push_back(id(p));
       }
       g.target_begin.push_back(g.targets.size());
-      g.action_escape.push_back(id(a.escape));
-      g.action_coins.push_back(id(a.coins));
+      g.add_action_values(id(a.escape), id(a.coins));
     }
     g.action_begin.push_back(g.actions.size());
     g.explored.push_back(explored);

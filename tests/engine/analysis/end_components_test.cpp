@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <random>
+#include <thread>
 
 namespace ascat {
 namespace {
@@ -25,9 +26,9 @@ struct Builder {
       a.escape = i < escapes.size() && escapes[i];
       g.actions.push_back(a);
       for (StateId t : actions[i]) g.targets.push_back(t);
-      g.target_begin.push_back(g.targets.size());
+      g.target_begin.push_back(static_cast<GraphOffset>(g.targets.size()));
     }
-    g.action_begin.push_back(g.actions.size());
+    g.action_begin.push_back(static_cast<GraphOffset>(g.actions.size()));
     g.explored.push_back(explored);
     g.collision.push_back(false);
     return *this;
@@ -41,7 +42,7 @@ TEST(EndComponents, SelfLoop) {
   Builder b;
   b.state({{0}});
   const EndComponents ec = end_components(b.g);
-  EXPECT_EQ(ec.components, (Components{{0}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{0}}));
   EXPECT_EQ(ec.action_kept, std::vector<bool>{true});
 }
 
@@ -58,7 +59,7 @@ TEST(EndComponents, ActionWithAnOutcomeLeavingTheSccIsRemoved) {
   Builder b;
   b.state({{0, 1}, {0}}).state({{1}});
   const EndComponents ec = end_components(b.g);
-  EXPECT_EQ(ec.components, (Components{{0}, {1}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{0}, {1}}));
   EXPECT_EQ(ec.action_kept, (std::vector<bool>{false, true, true}));
 }
 
@@ -67,7 +68,7 @@ TEST(EndComponents, ChanceInsideTheSccIsKept) {
   Builder b;
   b.state({{0, 1}}).state({{0}});
   const EndComponents ec = end_components(b.g);
-  EXPECT_EQ(ec.components, (Components{{0, 1}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{0, 1}}));
   EXPECT_EQ(ec.action_kept, (std::vector<bool>{true, true}));
 }
 
@@ -80,7 +81,7 @@ TEST(EndComponents, EscapeActionsAreNeverKept) {
   Builder c;
   c.state({{0}, {0}}, true, {true, false});
   const EndComponents ec = end_components(c.g);
-  EXPECT_EQ(ec.components, (Components{{0}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{0}}));
   EXPECT_EQ(ec.action_kept, (std::vector<bool>{false, true}));
 }
 
@@ -105,7 +106,7 @@ TEST(EndComponents, NestedSccIteration) {
       .state({{2}, {0, 4}}) // 3: a4, a5
       .unexplored();        // 4
   const EndComponents ec = end_components(b.g);
-  EXPECT_EQ(ec.components, (Components{{0, 1}, {2, 3}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{0, 1}, {2, 3}}));
   EXPECT_EQ(ec.action_kept, (std::vector<bool>{true, true, false, true, true, false}));
 }
 
@@ -119,7 +120,7 @@ TEST(EndComponents, CascadeOfRemovals) {
       .state({{0, 3}})    // 2: a3
       .state({{3}});      // 3: a4
   const EndComponents ec = end_components(b.g);
-  EXPECT_EQ(ec.components, (Components{{1}, {3}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{1}, {3}}));
   EXPECT_EQ(ec.action_kept, (std::vector<bool>{false, false, true, false, true}));
 }
 
@@ -127,7 +128,7 @@ TEST(EndComponents, ComponentsOrderedBySmallestState) {
   Builder b;
   b.state({{2}}).state({{1}}).state({{0}});  // {0,2} and {1}
   const EndComponents ec = end_components(b.g);
-  EXPECT_EQ(ec.components, (Components{{0, 2}, {1}}));
+  EXPECT_EQ(ec.components.vectors(), (Components{{0, 2}, {1}}));
 }
 
 /// Whether `from` reaches every state of `inside` over `edges` (pairs), and
@@ -179,14 +180,15 @@ EndComponents by_definition(const GameGraph& g) {
     if (every_state_acts && strongly_connected(edges, inside, static_cast<StateId>(__builtin_ctz(set)))) ecs.push_back(set);
   }
   EndComponents ec;
+  Components components;
   ec.action_kept.assign(g.actions.size(), false);
   for (std::uint32_t set : ecs) {
     const bool maximal = std::none_of(ecs.begin(), ecs.end(), [&](std::uint32_t o) { return o != set && (o & set) == set; });
     if (!maximal) continue;
-    ec.components.emplace_back();
+    components.emplace_back();
     for (StateId s = 0; s < n; ++s) {
       if (!((set >> s) & 1u)) continue;
-      ec.components.back().push_back(s);
+      components.back().push_back(s);
       for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
         bool stays = !g.actions[a].escape;
         for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) stays = stays && ((set >> g.targets[t]) & 1u);
@@ -195,7 +197,11 @@ EndComponents by_definition(const GameGraph& g) {
     }
   }
   // Ordered by their smallest state, as end_components() orders them.
-  std::sort(ec.components.begin(), ec.components.end());
+  std::sort(components.begin(), components.end());
+  for (const auto& c : components) {
+    ec.components.new_component();
+    for (StateId s : c) ec.components.add(s);
+  }
   return ec;
 }
 
@@ -218,8 +224,93 @@ TEST(EndComponents, AsDefinedOnRandomGraphs) {
       b.state(actions, true, escapes);
     }
     const EndComponents ours = end_components(b.g), theirs = by_definition(b.g);
-    ASSERT_EQ(ours.components, theirs.components) << "round " << round;
+    ASSERT_EQ(ours.components.vectors(), theirs.components.vectors()) << "round " << round;
     ASSERT_EQ(ours.action_kept, theirs.action_kept) << "round " << round;
+    for (std::size_t threads : {2, 4}) {
+      const EndComponents parallel = end_components(b.g, EndComponentOptions{threads});
+      ASSERT_EQ(parallel.components.vectors(), theirs.components.vectors()) << "round " << round << ", " << threads << " threads";
+      ASSERT_EQ(parallel.action_kept, theirs.action_kept) << "round " << round << ", " << threads << " threads";
+    }
+  }
+}
+
+/// A random graph of `n` states made of many small clusters with edges
+/// between them, so that the first decomposition leaves many SCCs to refine.
+Builder clustered(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Builder b(2);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (rng() % 50 == 0) {
+      b.unexplored();
+      continue;
+    }
+    const std::size_t base = s - s % 8;
+    std::vector<std::vector<StateId>> actions(1 + rng() % 3);
+    std::vector<bool> escapes;
+    for (auto& targets : actions) {
+      for (std::size_t k = 1 + rng() % 3; k > 0; --k) {
+        const std::size_t local = base + rng() % 8;
+        targets.push_back(static_cast<StateId>(rng() % 20 == 0 || local >= n ? rng() % n : local));
+      }
+      escapes.push_back(rng() % 30 == 0);
+    }
+    b.state(actions, true, escapes);
+  }
+  return b;
+}
+
+TEST(EndComponents, TheSameOnEveryNumberOfThreads) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Builder b = clustered(200 + 97 * seed, seed);
+    const EndComponents one = end_components(b.g);
+    EXPECT_FALSE(one.components.empty()) << "seed " << seed;
+    for (std::size_t threads : {1, 2, 4}) {
+      const EndComponents many = end_components(b.g, EndComponentOptions{threads});
+      ASSERT_EQ(many.components, one.components) << "seed " << seed << ", " << threads << " threads";
+      ASSERT_EQ(many.action_kept, one.action_kept) << "seed " << seed << ", " << threads << " threads";
+    }
+    std::vector<bool> inside(b.g.states());
+    for (std::size_t s = 0; s < inside.size(); ++s) inside[s] = s % 5 != 0;
+    const EndComponents within = end_components(b.g, inside);
+    for (std::size_t threads : {2, 4}) {
+      const EndComponents many = end_components(b.g, inside, EndComponentOptions{threads});
+      ASSERT_EQ(many.components, within.components) << "seed " << seed << ", " << threads << " threads";
+      ASSERT_EQ(many.action_kept, within.action_kept) << "seed " << seed << ", " << threads << " threads";
+    }
+  }
+}
+
+/// A signal that stops every thread but the one that made it.
+struct StopsOtherThreads : StopSignal {
+  std::thread::id owner = std::this_thread::get_id();
+  StopsOtherThreads() { raised = true; }
+  void check() override {
+    if (std::this_thread::get_id() != owner) throw LimitReached(StopReason::interrupted);
+  }
+  void admit(std::size_t) override {}
+};
+
+TEST(EndComponents, ALimitInAWorkerReachesTheCaller) {
+  const Builder b = clustered(5000, 3);
+  StopsOtherThreads signal;
+  const StopScope scope(&signal);
+  EXPECT_FALSE(end_components(b.g).components.empty());
+  for (std::size_t threads : {2, 4}) {
+    try {
+      end_components(b.g, EndComponentOptions{threads});
+      ADD_FAILURE() << "no stop with " << threads << " threads";
+    } catch (const LimitReached& e) {
+      EXPECT_EQ(e.reason(), StopReason::interrupted);
+    }
+  }
+}
+
+TEST(EndComponents, ALimitStopsEveryNumberOfThreads) {
+  const Builder b = clustered(5000, 3);
+  for (std::size_t threads : {1, 2, 4}) {
+    const auto analyse = [&] { end_components(b.g, EndComponentOptions{threads}); };
+    EXPECT_EQ(test::stopped_by(test::deadline_passed(), analyse), StopReason::time_limit) << threads;
+    EXPECT_EQ(test::stopped_by(test::no_memory(), analyse), StopReason::memory_limit) << threads;
   }
 }
 

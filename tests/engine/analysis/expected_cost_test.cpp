@@ -24,7 +24,7 @@ TEST(ExpectedCost, GeometricNumberOfTosses) {
   // One coin per try, success (APART) with probability 1/2: 2 tries.
   QuantitativeBuilder b;
   b.state({act({{0, "1/2"}, {1, "1/2"}}, 0, "1")}).state({act({{1, "1"}}, 0, "0")});
-  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.coin_ids(), b.g.values);
   ASSERT_EQ(c.status, CostStatus::finite);
   EXPECT_NEAR(c.value, 2.0, 1e-12);
 }
@@ -36,7 +36,7 @@ TEST(ExpectedCost, TheSchedulerMaximises) {
   b.state({act({{2, "1"}}, 0, "1"), act({{1, "1"}}, 0, "0")})
       .state({act({{2, "1/3"}, {1, "2/3"}}, 0, "3")})
       .state({act({{2, "1"}}, 0, "0")});
-  const ExpectedCost c = expected_cost(b.g, {false, false, true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {false, false, true}, b.g.coin_ids(), b.g.values);
   ASSERT_EQ(c.status, CostStatus::finite);
   EXPECT_NEAR(c.value, 9.0, 1e-9);
 }
@@ -48,7 +48,7 @@ TEST(ExpectedCost, AnUnfairZeroCostEndComponentIsCollapsed) {
   // the value is 2, not infinite.
   QuantitativeBuilder b(2);
   b.state({act({{0, "1"}}, 0, "0"), act({{0, "1/2"}, {1, "1/2"}}, 1, "1")}).state({act({{1, "1"}}, 0, "0")});
-  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.coin_ids(), b.g.values);
   ASSERT_EQ(c.status, CostStatus::finite) << c.reason;
   EXPECT_NEAR(c.value, 2.0, 1e-12);
 }
@@ -58,7 +58,7 @@ TEST(ExpectedCost, AFairEndComponentIsInfinite) {
   // reaches APART.
   QuantitativeBuilder b(2);
   b.state({act({{0, "1"}}, 0, "0"), act({{0, "1"}}, 1, "0"), act({{1, "1"}}, 1, "0")}).state({act({{1, "1"}}, 0, "0")});
-  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.coin_ids(), b.g.values);
   EXPECT_EQ(c.status, CostStatus::infinite);
   EXPECT_EQ(c.reason, "a fair end component avoids APART");
 }
@@ -68,7 +68,7 @@ TEST(ExpectedCost, AnEndComponentWithACostIsInfinite) {
   // times before leaving costs n.
   QuantitativeBuilder b(2);
   b.state({act({{0, "1"}}, 0, "1"), act({{1, "1"}}, 1, "0")}).state({act({{1, "1"}}, 0, "0")});
-  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {false, true}, b.g.coin_ids(), b.g.values);
   EXPECT_EQ(c.status, CostStatus::infinite);
   EXPECT_EQ(c.reason, "an end component that avoids APART has an action of positive cost");
 }
@@ -77,13 +77,13 @@ TEST(ExpectedCost, ARegionWithoutExitIsInfinite) {
   // A non-APART state with no action at all: APART is never reached.
   QuantitativeBuilder b(1);
   b.state({act({{1, "1"}}, 0, "1")}).state({});
-  EXPECT_EQ(expected_cost(b.g, {false, false}, b.g.action_coins, b.g.values).status, CostStatus::infinite);
+  EXPECT_EQ(expected_cost(b.g, {false, false}, b.g.coin_ids(), b.g.values).status, CostStatus::infinite);
 }
 
 TEST(ExpectedCost, IncompleteGamesGiveNoValue) {
   QuantitativeBuilder b(1);
   b.state({act({{1, "1/2"}, {2, "1/2"}}, 0, "1")}).unexplored().state({act({{2, "1"}}, 0, "0")});
-  const ExpectedCost c = expected_cost(b.g, {false, false, true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {false, false, true}, b.g.coin_ids(), b.g.values);
   EXPECT_EQ(c.status, CostStatus::not_available);
   EXPECT_EQ(c.reason, "the explored game is incomplete");
   // An escaping action too.
@@ -91,17 +91,17 @@ TEST(ExpectedCost, IncompleteGamesGiveNoValue) {
   HandAction a = act({{1, "1/2"}}, 0, "1");
   a.escape = "1/2";
   e.state({a}).state({act({{1, "1"}}, 0, "0")});
-  EXPECT_EQ(expected_cost(e.g, {false, true}, e.g.action_coins, e.g.values).status, CostStatus::not_available);
+  EXPECT_EQ(expected_cost(e.g, {false, true}, e.g.coin_ids(), e.g.values).status, CostStatus::not_available);
   // But an infinite value proven by explored edges stands.
   QuantitativeBuilder f(1);
   f.state({act({{0, "1"}}, 0, "0"), act({{1, "1"}}, 0, "1")}).unexplored();
-  EXPECT_EQ(expected_cost(f.g, {false, false}, f.g.action_coins, f.g.values).status, CostStatus::infinite);
+  EXPECT_EQ(expected_cost(f.g, {false, false}, f.g.coin_ids(), f.g.values).status, CostStatus::infinite);
 }
 
 TEST(ExpectedCost, StartingInApartCostsNothing) {
   QuantitativeBuilder b(1);
   b.state({act({{0, "1"}}, 0, "1")});
-  const ExpectedCost c = expected_cost(b.g, {true}, b.g.action_coins, b.g.values);
+  const ExpectedCost c = expected_cost(b.g, {true}, b.g.coin_ids(), b.g.values);
   ASSERT_EQ(c.status, CostStatus::finite);
   EXPECT_EQ(c.value, 0.0);
 }

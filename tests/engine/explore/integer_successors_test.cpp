@@ -87,8 +87,8 @@ std::size_t expect_same(const Setting& s, const Configuration& start) {
   EXPECT_EQ(ga.collision, gb.collision);
   // The probabilities, escapes and coins, and the table of their values.
   EXPECT_EQ(ga.target_probability, gb.target_probability);
-  EXPECT_EQ(ga.action_escape, gb.action_escape);
-  EXPECT_EQ(ga.action_coins, gb.action_coins);
+  EXPECT_EQ(ga.action_values, gb.action_values);
+  EXPECT_EQ(ga.value_pairs, gb.value_pairs);
   EXPECT_EQ(ga.values, gb.values);
   EXPECT_EQ(ga.explored, gb.explored);
   EXPECT_EQ(ga.actions.size(), gb.actions.size());

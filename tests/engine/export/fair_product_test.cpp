@@ -45,8 +45,7 @@ GameGraph hand_graph(std::size_t robots, const std::vector<std::vector<HandActio
         g.target_probability.push_back(value(p));
       }
       g.target_begin.push_back(g.targets.size());
-      g.action_escape.push_back(value(a.escape));
-      g.action_coins.push_back(0);
+      g.add_action_values(value(a.escape), 0);
     }
     g.action_begin.push_back(g.actions.size());
   }
@@ -143,7 +142,8 @@ GameGraph as_graph(const FairProduct& p) {
 bool product_satisfies(const FairProduct& p) {
   const GameGraph pg = as_graph(p);
   const EndComponents ec = end_components(pg);
-  for (const auto& component : ec.components) {
+  for (std::size_t i = 0; i < ec.components.size(); ++i) {
+    const ComponentList::View component = ec.components[i];
     bool collision = false;
     std::vector<bool> computed(p.robots, false);
     for (StateId s : component) {

@@ -75,6 +75,10 @@ TEST(Search, ThreeRobotsOfAlgorithmOneGiveACertificate) {
   EXPECT_EQ(o.findings.witness->states, 33u);
   EXPECT_EQ(o.findings.witness->document.at("format"), "ascat-witness/1");
   EXPECT_TRUE(o.findings.path.is_null());
+  // The reported peak is the process's after the analysis and the
+  // certificate, not the exploration's.
+  EXPECT_GE(o.peak_memory_bytes, o.stats.peak_rss_bytes);
+  EXPECT_GT(o.stats.peak_rss_bytes, 0u);
 }
 
 // No shared location is reachable from the line: all 7 sets of 3 distinct
