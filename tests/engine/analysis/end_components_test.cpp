@@ -2,6 +2,7 @@
 // against the definition.  (The SCC search itself: strong_components_test.cpp.)
 #include "engine/analysis/end_components.hpp"
 
+#include "tests/support/explored_game.hpp"
 #include "tests/support/stop_limits.hpp"
 
 #include <gtest/gtest.h>
@@ -277,6 +278,32 @@ TEST(EndComponents, TheSameOnEveryNumberOfThreads) {
       ASSERT_EQ(many.components, within.components) << "seed " << seed << ", " << threads << " threads";
       ASSERT_EQ(many.action_kept, within.action_kept) << "seed " << seed << ", " << threads << " threads";
     }
+  }
+}
+
+TEST(EndComponents, TheSameOnEveryNumberOfThreadsOnExploredGames) {
+  // Stopped by --max-states (many SCCs, some end components) and whole.
+  const std::vector<testing::GameSpec> games = {
+      {"alg1", {{"u", "periodic:1,0;-1/2,1;-1/2,-1"}}, "together", 3, 30000},
+      {"alg1", {{"u", "alternating"}}, "together", 3, 30000},
+      {"alg1", {{"u", "periodic:1,0;2,0"}}, "together", 2, 2'000'000},
+  };
+  for (const testing::GameSpec& spec : games) {
+    testing::with_game(spec, [&](const Explorer& ex, const Findings&) {
+      const GameGraph& g = ex.graph();
+      const EndComponents one = end_components(g);
+      for (std::size_t threads : {2, 4}) {
+        const EndComponents many = end_components(g, EndComponentOptions{threads});
+        EXPECT_EQ(many.components, one.components) << spec.params.at("u") << ", " << threads << " threads";
+        EXPECT_EQ(many.action_kept, one.action_kept) << spec.params.at("u") << ", " << threads << " threads";
+      }
+      std::vector<bool> inside(g.states());
+      for (StateId s = 0; s < g.states(); ++s) inside[s] = !g.collision[s] || s % 3 != 0;
+      const EndComponents within = end_components(g, inside);
+      const EndComponents many = end_components(g, inside, EndComponentOptions{4});
+      EXPECT_EQ(many.components, within.components) << spec.params.at("u");
+      EXPECT_EQ(many.action_kept, within.action_kept) << spec.params.at("u");
+    });
   }
 }
 
