@@ -1,5 +1,5 @@
 // Memory of a large search (the "Memory" section of docs/performance.md):
-// Algorithm 1 with the periodic u of the issue tracker's 20M-state run,
+// Algorithm 1 with the periodic u of the 20 M-state search of docs/performance.md,
 // 3 robots from all robots together, up to 2 000 000 states, then the
 // end-component analysis of the whole graph, as `ascat search` runs them.
 // Counters: bytes per stored state of the graph's arrays (their sizes, not
