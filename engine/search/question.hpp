@@ -44,6 +44,7 @@ struct AnalysisInput {
   const Model& model;
   const Algorithm& algorithm;
   const Explorer::Goal& goal;  ///< the question's goal for this start (null for none)
+  std::size_t threads = 1;     ///< of the end-component analysis (EndComponentOptions::threads)
 };
 
 /// Where a question's additions go in the report.  The order of the report
@@ -80,9 +81,9 @@ public:
   /// The explorer's goal for `start` (Explorer::explore): the search stops
   /// at the first expanded action for which it holds.  Default: none.
   virtual Explorer::Goal goal(const Configuration& start) const { return nullptr; }
-  /// The explorer's probe of the partial graph (Explorer::explore).
-  /// Default: none.
-  virtual Explorer::Probe probe() const { return nullptr; }
+  /// The explorer's probe of the partial graph (Explorer::explore), its
+  /// analysis on `threads` threads.  Default: none.
+  virtual Explorer::Probe probe(std::size_t threads) const { return nullptr; }
   /// Analyses the last search after its exploration, filling `found` as it
   /// goes (`found.phase` first).  Runs under the search's monitor: polls the
   /// installed StopSignal, and a limit reached throws LimitReached out of it.

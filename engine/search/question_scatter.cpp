@@ -27,8 +27,10 @@ public:
   // An end component of the partial graph is one of the whole game (its
   // actions' outcomes are all explored), so a good one found while
   // exploring answers the question at once.
-  Explorer::Probe probe() const override {
-    return [](const GameGraph& partial) { return good_end_component(partial, end_components(partial)).has_value(); };
+  Explorer::Probe probe(std::size_t threads) const override {
+    return [threads](const GameGraph& partial) {
+      return good_end_component(partial, end_components(partial, EndComponentOptions{threads})).has_value();
+    };
   }
 
   void analyse(const AnalysisInput& in, Findings& found) const override {
@@ -39,7 +41,7 @@ public:
     // answer stands even if a limit stops the analysis of the whole graph.
     found.counterexample = st.stop == StopReason::goal;
     found.phase = "analysis";
-    const EndComponents ec = end_components(g);
+    const EndComponents ec = end_components(g, EndComponentOptions{in.threads});
     found.end_components = ec.components.size();
     for (std::size_t i = 0; i < found.end_components; ++i) found.good_end_components += is_good_component(g, ec, i);
     found.analysed = true;

@@ -151,7 +151,7 @@ SearchRun::SearchRun(SearchRequest r)
       robots_(static_cast<int>(r_.start.size())),
       start_json_(to_json(r_.start).dump()),
       goal_(r_.question->goal(r_.start)),
-      probe_(r_.question->probe()) {
+      probe_(r_.question->probe(r_.threads)) {
   // A path needs no fairness, so a path in which only some robots act is
   // an execution of them all.  The fewest-robots strategy tries small sets
   // of active robots first (their games are far smaller) and ends with all
@@ -338,7 +338,7 @@ SearchOutcome SearchRun::analyse() {
   if (limit_stop_ != StopReason::time_limit && limit_stop_ != StopReason::interrupted) {
     const StopScope scope(monitor_.get());
     try {
-      r_.question->analyse(AnalysisInput{ex, r_.start, r_.model, *r_.algorithm, goal_}, out.findings);
+      r_.question->analyse(AnalysisInput{ex, r_.start, r_.model, *r_.algorithm, goal_, r_.threads}, out.findings);
     } catch (const LimitReached& e) {
       stop = e.reason();
       out.stopped_in = out.findings.phase;

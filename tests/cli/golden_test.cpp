@@ -68,7 +68,7 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-/// The output without what measures this run (seconds, memory) rather
+/// The output without what measures this run (seconds, memory, threads) rather
 /// than what it computed.  A JSON report loses those fields; a text report
 /// has its `seconds:` line and the strategy's total seconds blanked.
 std::string comparable(const std::string& out) {
@@ -76,7 +76,7 @@ std::string comparable(const std::string& out) {
   const OrderedJson j = OrderedJson::parse(out, nullptr, false);
   if (j.is_object()) {
     OrderedJson k = j;
-    for (const char* f : {"seconds", "seconds_all_runs", "peak_memory_bytes"}) k.erase(f);
+    for (const char* f : {"seconds", "seconds_all_runs", "peak_memory_bytes", "threads"}) k.erase(f);
     if (k.contains("strategy") && k["strategy"].is_object()) k["strategy"].erase("seconds_all_searches");
     return k.dump(2) + "\n";
   }

@@ -263,7 +263,7 @@ TEST(SearchCli, HumanReportShape) {
              R"(\nlimits: max-states \d+, max-depth none, max-coord-bits 128, max-outcomes 32, time-limit none, memory-limit default \(90 % of the memory available\)\n)",
              R"(\nstates: \d+ \(expanded \d+\), actions: \d+, transitions: \d+\n)",
              R"(\nend components: \d+ \(good: \d+\)\n)",
-             R"(\nseconds: \d+\.\d\d, peak memory: \d+ MiB, store: [0-9.]+ bytes/state\n)",
+             R"(\nseconds: \d+\.\d\d on \d+ threads?, peak memory: \d+ MiB, store: [0-9.]+ bytes/state\n)",
          }) {
       EXPECT_TRUE(std::regex_search(r.out, std::regex(re))) << c.cmd << "\nmissing " << re << " in\n" << r.out;
     }
