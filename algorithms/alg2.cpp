@@ -26,6 +26,12 @@ public:
     return view.occupied.value().size() > 1;
   }
 
+  // A robot alone stays, at any size; with another location in sight the
+  // step u/3 is a third of a seen distance, so it grows with the view.  The
+  // unit step of a robot that sees nobody else does not (but that view,
+  // the origin alone, has one size only).
+  bool scales_with_view(const View& view) const override { return frame_invariant(view); }
+
   std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
     // Lines 1-2: a robot with no other robot at its position does nothing.
     // The bit is always there in a model check_model() accepted; reading a

@@ -113,6 +113,16 @@ public:
     return r;
   }
 
+  // Gauges and the ratio u^2 / |GA|^2 do not change when the view is
+  // scaled, so sigma does not, and the destinations sigma R^(+-1) v grow
+  // with GA = v.  Not so for the unit moves of a robot that sees nobody
+  // else, nor for a robot on G, whose axis is the frame's e_x.
+  bool scales_with_view(const View& view) const override {
+    if (!view.others_here.value_or(true)) return true;
+    const std::vector<Point>& occupied = view.occupied.value();
+    return occupied.size() > 1 && !Hull(occupied).center().is_zero();
+  }
+
   std::vector<Distribution> alternatives(const View& view, const Expansion&) const override {
     // Lines 1-2: a robot with no other robot on its position does nothing.
     // A missing bit (impossible in a model check_model() accepted) is read

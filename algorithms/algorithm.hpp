@@ -74,6 +74,29 @@ public:
   /// default, which is always sound.
   virtual bool frame_invariant(const View& view) const { return false; }
 
+  /// True when, for this view and every rational s > 0, the view s v (every
+  /// occupied location multiplied by s) has alternatives(s v) equal to
+  /// alternatives(v) with every destination multiplied by s -- the same
+  /// alternatives, outcomes, probabilities and coins, in the same order --
+  /// and frame_invariant(s v) == frame_invariant(v).  A successor generator
+  /// may then ask the algorithm once per shape of view instead of once per
+  /// size (the integer path caches views up to scale).  False by default,
+  /// which is always sound.
+  virtual bool scales_with_view(const View& view) const { return false; }
+
+  /// What suggested_alternatives() does, when another arithmetic may
+  /// reproduce it without calling it.
+  enum class SuggestionRule {
+    opaque,        ///< only suggested_alternatives() knows
+    /// Nothing when the view's bit says the robot is alone; otherwise, for
+    /// each distinct suggested point c, in Point's order, with c != 0 (and
+    /// c real when view.dimension == 1) and |c|^2 < |c - q|^2 for every
+    /// other occupied location q (the open Voronoi cell), the distribution
+    /// {1/2: the origin, 1/2: c}, one coin each (listed in that order).
+    voronoi_coin,
+  };
+  virtual SuggestionRule suggestion_rule() const { return SuggestionRule::opaque; }
+
   /// True when some view yields an infinite distribution (truncated to
   /// Expansion::max_outcomes, with residual mass).
   virtual bool infinite() const { return false; }

@@ -44,6 +44,16 @@ public:
 
   bool takes_suggestions() const override { return true; }
 
+  // The candidates are built from lengths relative to the nearest other
+  // location (lambda m^2 / |q|^2 and, for pairs, sqrt_lower_bound(m^2 /
+  // (9 |q + q'|^2)) are ratios, unchanged by a scaling), so they grow with
+  // the view; a positive scaling keeps Point's order of the sorted list.
+  // Alone in sight the unit points do not.
+  bool scales_with_view(const View& view) const override { return frame_invariant(view); }
+
+  // suggested_alternatives() below is exactly the documented rule.
+  SuggestionRule suggestion_rule() const override { return SuggestionRule::voronoi_coin; }
+
   std::vector<Distribution> suggested_alternatives(const View& view,
                                                    const std::vector<Point>& points) const override {
     if (view.others_here.has_value() && !*view.others_here) return {};

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace ascat {
@@ -44,10 +45,11 @@ struct IntegerActions {
 
 class IntegerSuccessors {
 public:
-  /// Whether the integer path covers this setting: models without vision
-  /// (a robot's view, hence its distribution, does not depend on its frame)
-  /// and algorithms without scheduler suggestions, with min-move, scales
-  /// and fractions that fit in 61 bits.
+  /// Whether the integer path covers this setting: min-move, scales and
+  /// fractions that fit in 61 bits, and, with extended proposals, an
+  /// algorithm without scheduler suggestions or whose suggestions follow a
+  /// rule this class reproduces (Algorithm::suggestion_rule()).  Blind
+  /// models and models with vision alike.
   static bool covers(const Model& m, const Algorithm& a, const ProposalOptions& o);
 
   /// Precondition: covers(m, a, o).  `a` must outlive this object.
@@ -61,7 +63,9 @@ public:
   /// same actions either way.  Returns false, with `out` unspecified, when
   /// an exact value does not fit in 64/128 bits: use the exact path then.
   /// Cost: O(robots x frames x outcomes) integer operations; the algorithm
-  /// is asked once per distinct view over the object's lifetime.
+  /// is asked once per distinct view (with vision: per distinct local view,
+  /// up to scale where Algorithm::scales_with_view() allows, among the
+  /// views of the last states met) over the object's lifetime.
   bool actions(const IntegerConfiguration& c, IntegerActions& out);
 
   /// The probability (or expected coins) with id `id`; equal ids <=> equal
@@ -94,7 +98,45 @@ private:
     std::vector<GaussianRational> rho;
   };
 
+  /// With vision: what the algorithm answers for one local view, cached
+  /// by the view's integer form (see the .cpp).
+  struct VisionView {
+    bool fits = true;        ///< every destination below fits; otherwise the exact path
+    bool invariant = false;  ///< Algorithm::frame_invariant()
+    bool scales = false;     ///< Algorithm::scales_with_view(): the key is the view's shape
+    std::vector<std::uint32_t> alt_begin;  ///< outcome offsets of each alternative, and the total
+    std::vector<GaussianRational> destination;  ///< local, of the keyed view
+    std::vector<std::uint32_t> outcome_probability, residual, coins;
+    /// The frames of a robot whose identity view this is and that is not
+    /// frame-invariant: per kind, the factor of frame_factor() for the keyed
+    /// view (divide coincidence factors by the view's scale) and whether it
+    /// mirrors.  Built on first use.
+    bool frames_ready = false;
+    FrameLayout layout;
+    std::vector<GaussianRational> factor;
+    std::vector<std::uint8_t> mirrored;
+  };
+  struct KeyHash {
+    std::size_t operator()(const std::vector<std::int64_t>& k) const;
+  };
+  /// A view met: its entry and the scale s = num / den of the met view
+  /// over the keyed one (1 for an exact key).
+  struct ScaledView {
+    VisionView* view = nullptr;
+    i128 num = 1, den = 1;
+  };
+  /// The cache's bounds: views, and destinations plus frame factors held.
+  static constexpr std::size_t kMaxVisionViews = std::size_t{1} << 16;
+  static constexpr std::size_t kMaxVisionValues = std::size_t{1} << 20;
+
   std::uint32_t intern(const Rational& p);
+  ScaledView vision_view(bool sees_only_itself, i128 qa, i128 qb, i128 r, bool mirror);
+  VisionView& build_vision_view(std::size_t count, std::int64_t den, bool scaled);
+  void vision_frames(VisionView& v);
+  void vision_compute_actions(const IntegerConfiguration& c, int k, IntegerActions& out);
+  void emit_vision(const IntegerConfiguration& c, int k, const ScaledView& sv, i128 zna, i128 znb, i128 zm,
+                   bool mirror, IntegerActions& out);
+  void emit_suggestions(const IntegerConfiguration& c, int k, IntegerActions& out);
   ViewData& view_data(int key);
   void compute_actions(const IntegerConfiguration& c, int k, IntegerActions& out);
   void move_actions(const IntegerConfiguration& c, int k, IntegerActions& out);
@@ -113,6 +155,15 @@ private:
   std::int64_t min_num_ = 0, min_den_ = 1;
   std::vector<ScaledPoint> poi_;     ///< of the current configuration
   std::vector<ScaledPoint> stops_;   ///< of the current moving robot
+  // With vision.
+  bool voronoi_suggestions_ = false;  ///< extended proposals and SuggestionRule::voronoi_coin
+  std::int8_t bit_ = -1;              ///< the acting robot's weak bit: -1 absent, 0, 1
+  std::uint32_t half_ = 0;            ///< probability id of 1/2
+  std::size_t vision_values_ = 0;     ///< destinations and factors the cache holds
+  std::unordered_map<std::vector<std::int64_t>, VisionView, KeyHash> vision_;
+  std::vector<std::int64_t> key_;
+  std::vector<GaussianInteger> relative_;          ///< distinct l_i - p of the acting robot, over den
+  std::vector<std::pair<i128, i128>> local_;       ///< its view in the frame at hand, over r
 };
 
 }  // namespace ascat
