@@ -186,19 +186,132 @@ TEST(IntegerSuccessors, FractionsGrowCoordinatesPast64Bits) {
   EXPECT_GT(expect_same(s, together(2)), 1000u);
 }
 
-// The vision algorithms take the exact generator on both paths, but the
-// integer-first path encodes their successors with the integer encoder.
-TEST(IntegerSuccessors, VisionAlgorithmsWithFractionsEncodeAlike) {
-  Setting line{{"alg2", {}, 3}, model(1, Moves::flexible), proposals(ProposalSet::extended)};
-  line.model.vision = Vision::locations;
-  line.proposals.fractions = {q(1, 2), q(1, 3)};
-  line.max_states = 1200;
-  expect_same(line, together(3));
-  Setting plane{{"alg3", {}, 3}, model(2, Moves::flexible), proposals(ProposalSet::extended)};
-  plane.model.vision = Vision::locations;
-  plane.proposals.fractions = {q(1, 2)};
-  plane.max_states = 600;
-  expect_same(plane, together(3));
+// The vision algorithms: the integer path computes their views and frames
+// in integers, asks the algorithm once per distinct view (up to scale) and
+// must list exactly what the exact generator lists.
+Model seeing(int dimension, Moves moves, Multiplicity mult) {
+  Model m = model(dimension, moves, mult);
+  m.vision = Vision::locations;
+  return m;
+}
+
+Configuration stacks(std::initializer_list<int> sizes) {
+  Configuration c;
+  int x = 0;
+  for (const int s : sizes) {
+    for (int i = 0; i < s; ++i) c.push_back({pt(x, 0), pt(x, 0)});
+    ++x;
+  }
+  return c;
+}
+
+Configuration line(int n) {
+  Configuration c;
+  for (int i = 0; i < n; ++i) c.push_back({pt(i, 0), pt(i, 0)});
+  return c;
+}
+
+/// Robots together, in stacks, and on a line (with the weak bit, robots
+/// alone on a line stay: the line then has a stack).
+std::vector<std::pair<std::string, Configuration>> starts(const Setting& s) {
+  if (s.model.weak_local()) {
+    return {{"together", together(3)}, {"stacks:2,1", stacks({2, 1})}, {"stacks:2,1,1", stacks({2, 1, 1})}};
+  }
+  return {{"together", together(3)}, {"stacks:2,1", stacks({2, 1})}, {"line", line(3)}};
+}
+
+TEST(IntegerSuccessors, VisionAlg2OnTheLine) {
+  Setting s{{"alg2", {}, 3}, seeing(1, Moves::flexible, Multiplicity::weak_local), proposals(ProposalSet::extended)};
+  s.max_states = 2000;
+  for (const auto& [name, start] : starts(s)) {
+    SCOPED_TRACE(name);
+    EXPECT_GT(expect_same(s, start), 10u);
+  }
+  // Fractions of the way and a scale: more stops, frames and sizes.
+  s.proposals.fractions = {q(1, 2), q(1, 3)};
+  s.proposals.scales = {q(2)};
+  s.max_states = 1200;
+  EXPECT_GT(expect_same(s, together(3)), 10u);
+  Setting basic = s;
+  basic.proposals = proposals(ProposalSet::basic);
+  EXPECT_GT(expect_same(basic, stacks({2, 2})), 10u);
+}
+
+TEST(IntegerSuccessors, VisionAlg3InThePlane) {
+  Setting s{{"alg3", {}, 3}, seeing(2, Moves::flexible, Multiplicity::weak_local), proposals(ProposalSet::extended)};
+  s.max_states = 600;
+  for (const auto& [name, start] : starts(s)) {
+    SCOPED_TRACE(name);
+    EXPECT_GT(expect_same(s, start), 10u);
+  }
+  s.proposals.fractions = {q(1, 2)};
+  s.max_states = 400;
+  EXPECT_GT(expect_same(s, together(3)), 10u);
+}
+
+TEST(IntegerSuccessors, VisionDp09WithSuggestionsInThePlaneAndOnTheLine) {
+  for (const char* candidates : {"basic", "pairs"}) {
+    Setting s{{"dp09", {{"candidates", candidates}}, 5}, seeing(2, Moves::rigid, Multiplicity::none),
+              proposals(ProposalSet::extended)};
+    s.max_states = 1500;
+    SCOPED_TRACE(candidates);
+    EXPECT_GT(expect_same(s, stacks({2, 3})), 10u);
+    EXPECT_GT(expect_same(s, line(3)), 10u);
+    s.model.multiplicity = Multiplicity::weak_local;
+    s.algorithm.robots = 3;
+    EXPECT_GT(expect_same(s, together(3)), 10u);
+  }
+  Setting l{{"dp09", {}, 3}, seeing(1, Moves::flexible, Multiplicity::none), proposals(ProposalSet::extended)};
+  l.proposals.fractions = {q(1, 2)};
+  l.max_states = 1500;
+  EXPECT_GT(expect_same(l, stacks({2, 1})), 10u);
+  EXPECT_GT(expect_same(l, together(3)), 10u);
+  Setting b{{"dp09", {}, 4}, seeing(2, Moves::rigid, Multiplicity::none), proposals(ProposalSet::basic)};
+  b.max_states = 1500;
+  EXPECT_GT(expect_same(b, stacks({2, 2})), 10u);
+}
+
+TEST(IntegerSuccessors, VisionCdpim10AndBt17) {
+  for (const char* name : {"cdpim10", "bt17"}) {
+    SCOPED_TRACE(name);
+    // Every frame gives these robots their own view and n^2 (cdpim10) or
+    // k + 1 (bt17) outcomes: few expansions fill the store.
+    Setting s{{name, {}, 3}, seeing(2, Moves::rigid, Multiplicity::none), proposals(ProposalSet::extended)};
+    s.max_states = 3000;
+    for (const auto& [start_name, start] : starts(s)) {
+      SCOPED_TRACE(start_name);
+      EXPECT_GT(expect_same(s, start), 2u);
+    }
+    Setting l{{name, {}, 3}, seeing(1, Moves::flexible, Multiplicity::weak_local), proposals(ProposalSet::extended)};
+    l.max_states = 800;
+    EXPECT_GT(expect_same(l, together(3)), 10u);
+    EXPECT_GT(expect_same(l, stacks({2, 1})), 10u);
+  }
+}
+
+TEST(IntegerSuccessors, VisionFallsBackToTheExactPath) {
+  // Views of coordinates beyond 2^61 cannot be held: those states take the
+  // exact path; near 2^60 some views and successors fit and some do not.
+  for (const char* name : {"alg2", "dp09"}) {
+    SCOPED_TRACE(name);
+    Setting s{{name, {}, 3}, seeing(1, Moves::flexible, Multiplicity::weak_local), proposals(ProposalSet::extended)};
+    s.quotient = Quotient::translation;
+    s.max_states = 300;
+    const Rational big(mpz_class(1) << 70);
+    const Configuration huge{{pt(0, 0), pt(0, 0)}, {pt(0, 0), pt(0, 0)}, {Point(big, q(0)), Point(big, q(0))}};
+    EXPECT_EQ(expect_same(s, huge), 0u);
+    const Rational near((mpz_class(1) << 59) + 1);
+    const Configuration edge{{pt(0, 0), pt(0, 0)}, {pt(0, 0), pt(0, 0)}, {Point(near, q(0)), Point(near, q(0))}};
+    const ascat::Run run = explore(s, edge, ArithmeticPath::integer_first);
+    EXPECT_GT(run.explorer->integer_states(), 0u);
+    EXPECT_LT(run.explorer->integer_states(), run.explorer->stats().expanded);
+    expect_same(s, edge);
+  }
+  // A small coordinate limit drops successors alike on both paths.
+  Setting s{{"alg3", {}, 3}, seeing(2, Moves::flexible, Multiplicity::weak_local), proposals(ProposalSet::extended)};
+  s.max_coord_bits = 8;
+  s.max_states = 400;
+  EXPECT_GT(expect_same(s, together(3)), 10u);
 }
 
 // Start configurations whose coordinates lie near every boundary of the
@@ -231,13 +344,14 @@ TEST(IntegerSuccessors, StartsNearEveryMagnitudeInEveryQuotient) {
   EXPECT_GT(integer, 20u);
 }
 
-TEST(IntegerSuccessors, CoversBlindModelsOnly) {
+TEST(IntegerSuccessors, CoversWhatItCanReproduce) {
   const auto alg1 = make_algorithm({"alg1", {{"u", "alternating"}}, 3});
   const auto dp09 = make_algorithm({"dp09", {}, 3});
-  Model seeing = model(2);
-  seeing.vision = Vision::locations;
+  Model vision = model(2);
+  vision.vision = Vision::locations;
   EXPECT_TRUE(IntegerSuccessors::covers(model(2), *alg1, proposals(ProposalSet::extended)));
-  EXPECT_FALSE(IntegerSuccessors::covers(seeing, *dp09, proposals(ProposalSet::extended)));
+  // dp09's suggestions follow the Voronoi rule, which the integer path knows.
+  EXPECT_TRUE(IntegerSuccessors::covers(vision, *dp09, proposals(ProposalSet::extended)));
   ProposalOptions huge = proposals(ProposalSet::extended);
   huge.scales = {Rational(mpz_class(1) << 80)};
   EXPECT_FALSE(IntegerSuccessors::covers(model(2), *alg1, huge));
