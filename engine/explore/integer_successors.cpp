@@ -402,8 +402,13 @@ IntegerSuccessors::VisionView& IntegerSuccessors::build_vision_view(std::size_t 
   occupied.reserve(count);
   for (std::size_t i = 0; i < count; ++i) occupied.push_back(to_point(key_[4 + 2 * i], key_[5 + 2 * i], den));
   view.occupied = std::move(occupied);
-  v.invariant = algorithm_.frame_invariant(view);
   v.scales = scaled && algorithm_.scales_with_view(view);
+  if (scaled && !v.scales) {
+    // A shape whose answer does not scale only says so: its views are
+    // keyed exactly, and the algorithm is asked about those.
+    return vision_.emplace(key_, std::move(v)).first->second;
+  }
+  v.invariant = algorithm_.frame_invariant(view);
   const std::vector<Distribution> alts = algorithm_.alternatives(view, expansion_);
   v.alt_begin.push_back(0);
   for (const Distribution& d : alts) {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/views.hpp"
+
 #include <algorithm>
 #include <set>
 #include "tests/support/exact_values.hpp"
@@ -117,6 +119,14 @@ TEST(Alg2, UnknownParameter) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("step"), std::string::npos);
   }
+}
+
+TEST(Alg2, ScalesWithTheViewWhenAnotherLocationIsInSight) {
+  const auto a = make_alg2({"alg2", {}, 0});
+  test::expect_scales_with_view(*a, line_view({x(-3), x(5, 2)}, true));
+  test::expect_scales_with_view(*a, line_view({x(-3), x(5, 2)}, false));
+  // Alone in sight, the unit step is the frame's, not the view's.
+  EXPECT_FALSE(a->scales_with_view(line_view({}, true)));
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/views.hpp"
+
 #include <algorithm>
 #include <set>
 #include "tests/support/exact_values.hpp"
@@ -178,6 +180,15 @@ TEST(Alg3, SpecAndRequirements) {
   EXPECT_TRUE(r.defaults.flexible());
   EXPECT_EQ(r.defaults.min_move, 0);
   EXPECT_THROW(make_algorithm({"alg3", {{"angle", "18"}}, 0}), InputError);
+}
+
+TEST(Alg3, ScalesWithTheViewOffTheCentre) {
+  const auto a = make_alg3({"alg3", {}, 0});
+  test::expect_scales_with_view(*a, test::make_view({pt(3, 1), pt(-2, 5)}, true));
+  test::expect_scales_with_view(*a, test::make_view({pt(3, 1)}, false));
+  // On G the axis is the frame's e_x; alone in sight the unit moves.
+  EXPECT_FALSE(a->scales_with_view(test::make_view({pt(1, 0), pt(-1, 0)}, true)));
+  EXPECT_FALSE(a->scales_with_view(test::make_view({}, true)));
 }
 
 }  // namespace

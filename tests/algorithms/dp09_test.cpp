@@ -176,5 +176,37 @@ TEST(Dp09, SuggestedPointsStrictlyInsideTheCell) {
 }
 
 
+TEST(Dp09, ScalesWithTheViewWhenAnotherLocationIsInSight) {
+  for (const char* candidates : {"basic", "pairs"}) {
+    const auto a = make_dp09({"dp09", {{"candidates", candidates}}, 0});
+    test::expect_scales_with_view(*a, make_view({pt(3, 1), pt(-2, 5), pt(q(1, 2), -4)}, std::nullopt));
+    test::expect_scales_with_view(*a, make_view({pt(3, 0), pt(-2, 0)}, true, 1));
+    EXPECT_FALSE(a->scales_with_view(make_view({}, std::nullopt)));
+  }
+}
+
+// The integer path reproduces suggested_alternatives() from the declared
+// rule: check the rule against the function.
+TEST(Dp09, SuggestionsFollowTheVoronoiCoinRule) {
+  const auto a = make_dp09({"dp09", {}, 0});
+  ASSERT_EQ(a->suggestion_rule(), Algorithm::SuggestionRule::voronoi_coin);
+  const std::vector<Point> points = {pt(1, 0), pt(2, 0), pt(0, 0), pt(q(1, 3), q(1, 2)), pt(-1, -1), pt(1, 0),
+                                     pt(q(3, 2), 2), pt(0, q(-5, 2))};
+  for (const View& v : {make_view({pt(3, 1), pt(-2, 5)}, std::nullopt), make_view({pt(3, 0)}, true),
+                        make_view({pt(3, 0)}, false), make_view({}, std::nullopt)}) {
+    std::vector<Point> expected;
+    if (v.others_here.value_or(true)) {
+      for (const Point& c : points) {
+        bool inside = !c.is_zero();
+        for (const Point& o : *v.occupied) inside = inside && (o.is_zero() || norm2(c) < dist2(c, o));
+        if (inside) expected.push_back(c);
+      }
+      std::sort(expected.begin(), expected.end());
+      expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    }
+    EXPECT_EQ(candidates(a->suggested_alternatives(v, points)), expected);
+  }
+}
+
 }  // namespace
 }  // namespace ascat
