@@ -45,7 +45,10 @@ po::options_description search_options() {
   add_proposal_options(d);
   d.add_options()
       ("active", po::value<std::string>(), active_help.c_str())
-      ("strategy", po::value<std::string>(), strategy_help.c_str());
+      ("strategy", po::value<std::string>(), strategy_help.c_str())
+      ("symmetry", po::value<std::string>(),
+       "none | robots: states modulo the robots' permutations too (default: robots where sound -- the scatter "
+       "question without exports, at most 16 robots --, none otherwise)");
   add_exploration_options(
       d, "seconds (0: none), the analysis and the certificate included; with --resume, all the runs together");
   d.add_options()
@@ -220,6 +223,24 @@ void choose_robots(const po::variables_map& vm, int robots, SearchRequest& r) {
   }
 }
 
+/// --symmetry: robots by default where it is sound, an InputError when it is
+/// asked where it is not.
+RobotSymmetry choose_symmetry(const po::variables_map& vm, int robots, const ExportRequest& exports,
+                              const SearchRequest& r) {
+  std::string unsound;
+  if (!r.question->robot_symmetric()) {
+    unsound = "--question " + r.question->name() + " names robots (its paths, --active and --strategy pick them)";
+  } else if (exports.any()) {
+    unsound = "the exports (--dot, --export-prism, --export-drn) describe the game of labelled robots";
+  } else if (static_cast<std::size_t>(robots) > Explorer::kMaxSymmetricRobots) {
+    unsound = "it supports at most " + std::to_string(Explorer::kMaxSymmetricRobots) + " robots";
+  }
+  if (!vm.count("symmetry")) return unsound.empty() ? RobotSymmetry::robots : RobotSymmetry::none;
+  const RobotSymmetry s = parse_robot_symmetry(vm["symmetry"].as<std::string>());
+  if (s == RobotSymmetry::robots && !unsound.empty()) throw InputError("--symmetry robots: " + unsound);
+  return s;
+}
+
 /// --dot, --dot-all, --dot-max, --dot-configurations, --export-prism and
 /// --export-drn, checked; their files are registered in `outputs`.
 ExportRequest export_request(const po::variables_map& vm, const Question& q, OutputFiles& outputs) {
@@ -285,6 +306,7 @@ SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkp
     outputs.add("--witness", c.witness_file);
   }
   c.exports = export_request(vm, *r.question, outputs);
+  r.symmetry = choose_symmetry(vm, s.robots, c.exports, r);
   outputs.check();
   check_exact(s);
   Rng rng(vm["seed"].as<std::uint64_t>());
@@ -349,6 +371,7 @@ void print_json(const SearchCommand& c, const SearchOutcome& o, const ExportRepo
   j["start"] = r.start_spec;
   j["proposals"] = to_string(r.proposals.set);
   j["quotient"] = to_string(r.quotient);
+  j["symmetry"] = to_string(r.symmetry);
   if (r.question->path_question()) {
     j["strategy"] = Json{{"name", to_string(r.strategy)},
                          {"searches", o.strategy.searches},
@@ -434,7 +457,9 @@ void print_text(const SearchCommand& c, const SearchOutcome& o, const ExportRepo
   out << ", peak memory: " << (o.peak_memory_bytes >> 20) << " MiB, store: " << std::setprecision(1) << per_state
       << " bytes/state\n"
       << "arithmetic: " << to_string(r.arithmetic) << " (" << o.integer_states << " of " << st.expanded
-      << " expanded states on the integer path, " << o.exact_fallbacks << " successors computed exactly)\n";
+      << " expanded states on the integer path, " << o.exact_fallbacks << " successors computed exactly)\n"
+      << "symmetry: "
+      << (r.symmetry == RobotSymmetry::robots ? "robots (states modulo the robots' permutations too)" : "none") << "\n";
   r.question->report_text(qr, ReportPlace::answer, out);
   if (!r.checkpoint.directory.empty()) {
     out << "checkpoint: " << r.checkpoint.directory << (c.resumed ? " (resumed from it)" : "") << "\n";

@@ -18,6 +18,7 @@ add_library(ascat_engine
   io/file_io.cpp io/json_io.cpp io/checkpoint.cpp io/monitor.cpp io/start.cpp
   simulate/sample_outcome.cpp simulate/simulator.cpp
   analysis/strong_components.cpp analysis/end_components.cpp analysis/good_end_component.cpp
+  analysis/symmetric_fairness.cpp
   analysis/horizon_probability.cpp analysis/expected_cost.cpp analysis/round_product.cpp
   explore/state_store.cpp explore/successor_generator.cpp explore/integer_successors.cpp
   explore/next_state_generator.cpp explore/explorer.cpp

@@ -47,6 +47,16 @@ struct GameGraph {
   std::vector<std::uint32_t> action_coins;
   /// The distinct exact values the indexes above point to; values[0] = 0.
   std::vector<Rational> values{Rational(0)};
+  /// Robot symmetry (docs/explorer.md, "Robot symmetry"): the states are
+  /// classes modulo the robots' permutations too.  Then, per target
+  /// (parallel to `targets`), the index of a permutation in `permutations`:
+  /// the robot at position j of the action's successor sits at position
+  /// permutation[j] of the target state.  Both empty without symmetry.
+  bool robot_symmetry = false;
+  std::vector<std::uint32_t> target_permutation;
+  /// `robots` entries per permutation, back to back; permutation 0 is the
+  /// identity (when robot_symmetry).
+  std::vector<std::uint16_t> permutations;
   std::vector<bool> explored;                  ///< per state: its actions are listed
   std::vector<bool> collision;                 ///< per state: two robots share a location
 
@@ -57,6 +67,10 @@ struct GameGraph {
   const Rational& probability(std::uint64_t t) const { return values[target_probability[t]]; }
   const Rational& escape_mass(std::uint64_t a) const { return values[action_escape[a]]; }
   const Rational& coins(std::uint64_t a) const { return values[action_coins[a]]; }
+  /// The permutation of target `t` (robot_symmetry only).
+  const std::uint16_t* permutation(std::uint64_t t) const {
+    return permutations.data() + static_cast<std::size_t>(target_permutation[t]) * robots;
+  }
   /// Whether the probabilities, escape masses and coins are filled (the
   /// explorer fills them; graphs built by hand for qualitative tests may
   /// leave them empty).

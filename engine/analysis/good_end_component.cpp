@@ -1,22 +1,20 @@
 #include "engine/analysis/good_end_component.hpp"
 
 #include "algorithms/distribution.hpp"
+#include "engine/analysis/symmetric_fairness.hpp"
 
 namespace ascat {
 
 bool is_good_component(const GameGraph& g, const EndComponents& ec, std::size_t i) {
   bool collision = false;
-  std::vector<bool> computes(g.robots, false);
   for (StateId s : ec.components[i]) {
     poll_stop();
     collision = collision || g.collision[s];
-    for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
-      if (ec.action_kept[a] && g.actions[a].compute) computes[g.actions[a].robot] = true;
-    }
   }
-  if (!collision) return false;
-  for (bool b : computes) if (!b) return false;
-  return true;
+  // Fairness is about robots, not positions: with robot symmetry a robot
+  // wanders between positions along the targets' permutations, which
+  // symmetric_fairness() follows (without symmetry it is the plain test).
+  return collision && symmetric_fairness(g, ec, i);
 }
 
 std::optional<std::size_t> good_end_component(const GameGraph& g, const EndComponents& ec) {

@@ -10,8 +10,9 @@
 
 namespace ascat {
 
-/// True when component `i` has a collision state and a kept compute action
-/// of every robot.  Cost: O(size of the component); polls the installed
+/// True when component `i` has a collision state and every robot computes
+/// in it: a kept compute action of every robot, or with robot symmetry
+/// every robot computing in its lift (symmetric_fairness()).  Cost: O(size of the component); polls the installed
 /// StopSignal.
 bool is_good_component(const GameGraph& g, const EndComponents& ec, std::size_t i);
 

@@ -91,6 +91,9 @@ ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configu
   ConcretePath cp;
   cp.configuration = start;
   cp.map = ex.start_map();
+  cp.position = ex.start_position();
+  const std::size_t n = start.size();
+  std::vector<std::uint16_t> robot_at(n);  // position -> concrete robot
   for (const auto& [u, j, t] : path) {
     poll_stop();
     const ExpandedAction ea = ex.expand_stored(u)[j];
@@ -100,8 +103,10 @@ ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configu
       if (ea.targets[i] && stored++ == t) { outcome = i; break; }
     }
     Configuration& c = cp.configuration;
+    // The listed state's robot at position j is the concrete robot_at[j].
+    for (std::size_t k = 0; k < n; ++k) robot_at[cp.position[k]] = static_cast<std::uint16_t>(k);
     if (const auto* lc = std::get_if<LookCompute>(&ea.action.step)) {
-      const LookCompute step{lc->robot, concrete_frame(cp.map, lc->frame)};
+      const LookCompute step{robot_at[static_cast<std::size_t>(lc->robot)], concrete_frame(cp.map, lc->frame)};
       const GeneratedOutcome& o = ea.action.outcomes[outcome];
       assert(!check_look_compute(c, model, step));
       apply_look_compute(c, step, o.destination);
@@ -113,7 +118,7 @@ ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configu
                                                {"coins", count_to_json(o.coins)}}}});
     } else {
       const auto& mv = std::get<MoveStep>(ea.action.step);
-      const MoveStep step{mv.robot, cp.map.inverse().apply(mv.to), mv.interrupt};
+      const MoveStep step{robot_at[static_cast<std::size_t>(mv.robot)], cp.map.inverse().apply(mv.to), mv.interrupt};
       assert(!check_move(c, model, step));
       apply_move(c, step);
       cp.steps.push_back(Json{{"kind", "move"},
@@ -122,6 +127,12 @@ ConcretePath concrete_path(const Explorer& ex, const Model& model, const Configu
                               {"interrupt", step.interrupt == Interrupt::yes}});
     }
     cp.map = ea.maps[outcome].after(cp.map);
+    if (!ea.positions.empty()) {
+      // Robot k at position p of the successor is at positions[p] of the
+      // target state.
+      const std::uint16_t* to = ea.positions.data() + outcome * n;
+      for (std::size_t k = 0; k < n; ++k) cp.position[k] = to[cp.position[k]];
+    }
   }
   return cp;
 }

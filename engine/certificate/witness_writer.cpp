@@ -184,6 +184,124 @@ std::size_t list_choice(const Explorer& ex, const Choice& ch, const std::map<Sta
   return actions;
 }
 
+/// The lift of an end component of a game with robot symmetry: its nodes
+/// are (quotient state, position of every robot), reachable from a root
+/// over the component's kept actions, as a game graph of labelled robots
+/// (docs/explorer.md, "Robot symmetry").  Its actions are the kept actions
+/// of the node's state in order, the robot that acts relabelled; its
+/// targets follow the permutations.  It is closed and strongly connected,
+/// and every robot computes in it when symmetric_fairness() holds.
+struct Lift {
+  GameGraph graph;
+  EndComponents ec;  ///< one component: every node, every action kept
+  std::vector<StateId> state;                          ///< per node
+  std::vector<std::vector<std::uint16_t>> position;    ///< per node: robot k at position[k]
+  std::vector<std::vector<std::size_t>> action;        ///< per node: lifted action -> index in the state's listing
+  std::map<std::pair<StateId, std::vector<std::uint16_t>>, StateId> node;
+};
+
+Lift lift_component(const GameGraph& g, const EndComponents& ec, std::size_t component) {
+  const std::size_t n = g.robots;
+  Lift L;
+  L.graph.robots = n;
+  const StateId root = ec.components[component].front();
+  std::vector<std::uint16_t> identity(n);
+  for (std::size_t k = 0; k < n; ++k) identity[k] = static_cast<std::uint16_t>(k);
+  auto node_of = [&](StateId s, const std::vector<std::uint16_t>& pos) {
+    const auto [it, fresh] = L.node.emplace(std::make_pair(s, pos), static_cast<StateId>(L.state.size()));
+    if (fresh) {
+      // About 200 bytes per node (its key, position and action lists).
+      admit_allocation(200 + 8 * n);
+      L.state.push_back(s);
+      L.position.push_back(pos);
+    }
+    return it->second;
+  };
+  node_of(root, identity);
+  std::vector<std::uint16_t> robot_at(n), next(n);
+  // Breadth-first in node order: node u's actions are appended when u is
+  // processed, so the graph's arrays are in node order.
+  for (StateId u = 0; u < L.state.size(); ++u) {
+    poll_stop();
+    const StateId s = L.state[u];
+    const std::vector<std::uint16_t> pos = L.position[u];
+    for (std::size_t k = 0; k < n; ++k) robot_at[pos[k]] = static_cast<std::uint16_t>(k);
+    std::vector<std::size_t> acts;
+    for (auto a = g.first_action(s); a < g.end_action(s); ++a) {
+      if (!ec.action_kept[a]) continue;
+      ActionInfo info = g.actions[a];
+      info.robot = robot_at[info.robot];
+      for (auto t = g.target_begin[a]; t < g.target_begin[a + 1]; ++t) {
+        const std::uint16_t* p = g.permutation(t);
+        for (std::size_t k = 0; k < n; ++k) next[k] = p[pos[k]];
+        L.graph.targets.push_back(node_of(g.targets[t], next));
+      }
+      L.graph.actions.push_back(info);
+      L.graph.target_begin.push_back(L.graph.targets.size());
+      acts.push_back(a - g.first_action(s));
+    }
+    L.action.push_back(std::move(acts));
+    L.graph.action_begin.push_back(L.graph.actions.size());
+    L.graph.explored.push_back(true);
+    L.graph.collision.push_back(g.collision[s]);
+  }
+  std::vector<StateId> all(L.state.size());
+  for (StateId u = 0; u < all.size(); ++u) all[u] = u;
+  L.ec.components.push_back(std::move(all));
+  L.ec.action_kept.assign(L.graph.actions.size(), true);
+  return L;
+}
+
+/// list_choice() for a lifted choice: every node is written as its state
+/// relabelled by the node's position composed with `y` (robot k of the
+/// written state is robot position[y[k]] of the stored state), every action
+/// with its robot relabelled the same way.
+std::size_t list_lifted_choice(const Explorer& ex, const Lift& L, const Choice& ch,
+                               const std::map<StateId, std::size_t>& id, const std::vector<std::uint16_t>& y,
+                               Certificate& c, ScaledEdges& edges) {
+  const std::size_t n = L.graph.robots;
+  std::size_t actions = 0;
+  std::map<StateId, std::vector<ExpandedAction>> listings;
+  std::vector<std::uint16_t> pos(n), robot_at(n);
+  for (const auto& [u, acts] : ch) {
+    poll_stop();
+    const StateId s = L.state[u];
+    for (std::size_t k = 0; k < n; ++k) pos[k] = L.position[u][y[k]];
+    for (std::size_t k = 0; k < n; ++k) robot_at[pos[k]] = static_cast<std::uint16_t>(k);
+    c.states.push_back({id.at(u), relabel(ex.state(s), pos)});
+    StrategyEntry& entry = c.strategy.emplace_back();
+    entry.state = id.at(u);
+    auto it = listings.find(s);
+    if (it == listings.end()) it = listings.emplace(s, ex.expand_stored(s)).first;
+    const std::vector<ExpandedAction>& listed = it->second;
+    for (std::size_t j : acts) {
+      const ExpandedAction& ea = listed[L.action[u][j]];
+      // The lifted action's targets, in the order of its stored outcomes.
+      const auto first = L.graph.target_begin[L.graph.first_action(u) + j];
+      std::size_t stored = 0;
+      auto next_of = [&]() { return static_cast<StateId>(L.graph.targets[first + stored++]); };
+      if (const auto* lc = std::get_if<LookCompute>(&ea.action.step)) {
+        ComputeAction ca{LookCompute{robot_at[static_cast<std::size_t>(lc->robot)], lc->frame}, {}};
+        for (std::size_t t = 0; t < ea.action.outcomes.size(); ++t) {
+          const GeneratedOutcome& o = ea.action.outcomes[t];
+          const StateId v = next_of();
+          ca.outcomes.push_back({{o.probability, o.destination, count_to_json(o.coins)}, {id.at(v), ea.maps[t]}});
+          edges.emplace_back(u, v, ea.maps[t].scale2());
+        }
+        entry.actions.push_back(std::move(ca));
+      } else {
+        const auto& mv = std::get<MoveStep>(ea.action.step);
+        const StateId v = next_of();
+        entry.actions.push_back(
+            MoveAction{MoveStep{robot_at[static_cast<std::size_t>(mv.robot)], mv.to, mv.interrupt}, {id.at(v), ea.maps[0]}});
+        edges.emplace_back(u, v, ea.maps[0].scale2());
+      }
+      ++actions;
+    }
+  }
+  return actions;
+}
+
 /// Sets w.loop_scale2 and w.scale_consistent: squared scale potentials
 /// relative to state `root` are propagated along `edges`; an inconsistent
 /// edge is a loop that shrinks or grows, whose factor is reported.
@@ -225,11 +343,66 @@ Choice choose(const GameGraph& g, const EndComponents& ec, std::size_t component
   return ch;
 }
 
+Witness make_lifted_witness(const Explorer& ex, const EndComponents& ec, std::size_t component,
+                            const Configuration& start, const Model& model, const Algorithm& algorithm,
+                            const Json& stats) {
+  // The component lives in the quotient by the robots' permutations; the
+  // certificate is about labelled robots.  So the component is lifted (from
+  // its first state, every robot at its own position), the lift minimised
+  // as a game of labelled robots, and written relabelled so that it meets
+  // the prefix: the concrete path reaches a listed state with some
+  // positions, and relabelling the whole listing by one permutation y keeps
+  // it closed, strongly connected and fair (the algorithms are anonymous).
+  const GameGraph& g = ex.graph();
+  const std::size_t n = g.robots;
+  const Lift L = lift_component(g, ec, component);
+  Witness w;
+  const Choice ch = choose(L.graph, L.ec, 0, w);
+  std::set<StateId> projected;
+  for (const auto& [u, _] : ch) projected.insert(L.state[u]);
+  const StateId hit = *nearest_state(g, [&](StateId s) { return projected.count(s) > 0; });
+  const ConcretePath cp = concrete_path(ex, model, start, hit);
+  // The first listed node of `hit`; y = its position^-1 o the path's.
+  StateId entry_node = 0;
+  for (const auto& [u, _] : ch) {
+    if (L.state[u] == hit) { entry_node = u; break; }
+  }
+  std::vector<std::uint16_t> inverse(n), y(n);
+  for (std::size_t k = 0; k < n; ++k) inverse[L.position[entry_node][k]] = static_cast<std::uint16_t>(k);
+  for (std::size_t k = 0; k < n; ++k) y[k] = inverse[cp.position[k]];
+
+  std::map<StateId, std::size_t> id;
+  for (const auto& [u, _] : ch) id.emplace(u, id.size());
+  Certificate c;
+  c.model = model;
+  c.robots = static_cast<int>(start.size());
+  c.algorithm = algorithm.spec();
+  c.initial = start;
+  ScaledEdges edges;
+  w.actions = list_lifted_choice(ex, L, ch, id, y, c, edges);
+  w.states = ch.size();
+  measure_loop_scale(edges, ch.begin()->first, w);
+  for (std::size_t i = 0; i < cp.steps.size(); ++i) {
+    c.prefix.push_back(prefix_step_from_json(cp.steps[i], c.robots, "prefix[" + std::to_string(i) + "]"));
+  }
+  w.prefix_steps = c.prefix.size();
+  c.entry = {id.at(entry_node), cp.map};
+  c.stats = stats;
+  c.stats["listed_states"] = w.states;
+  c.stats["listed_actions"] = w.actions;
+  c.stats["minimised"] = w.minimised;
+  c.stats["loop_scale_squared"] = to_json(w.loop_scale2);
+  c.stats["robot_symmetry"] = true;
+  w.document = certificate_to_json(c);
+  return w;
+}
+
 }  // namespace
 
 Witness make_witness(const Explorer& ex, const EndComponents& ec, std::size_t component, const Configuration& start,
                      const Model& model, const Algorithm& algorithm, const Json& stats) {
   const GameGraph& g = ex.graph();
+  if (g.robot_symmetry) return make_lifted_witness(ex, ec, component, start, model, algorithm, stats);
   Witness w;
   const Choice ch = choose(g, ec, component, w);
 

@@ -50,6 +50,33 @@ void Explorer::index_values() {
   for (std::size_t i = 0; i < graph_.values.size(); ++i) value_ids_.emplace(graph_.values[i], static_cast<std::uint32_t>(i));
 }
 
+namespace {
+
+std::uint64_t pack_permutation(const std::uint16_t* p, std::size_t n) {
+  std::uint64_t code = 0;
+  for (std::size_t i = 0; i < n; ++i) code |= static_cast<std::uint64_t>(p[i]) << (4 * i);
+  return code;
+}
+
+}  // namespace
+
+std::uint32_t Explorer::permutation_id(const std::uint16_t* p) {
+  const auto it = permutation_ids_.find(pack_permutation(p, robots_));
+  if (it != permutation_ids_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(graph_.permutations.size() / robots_);
+  permutation_ids_.emplace(pack_permutation(p, robots_), id);
+  graph_.permutations.insert(graph_.permutations.end(), p, p + robots_);
+  return id;
+}
+
+void Explorer::index_permutations() {
+  permutation_ids_.clear();
+  for (std::size_t i = 0; robots_ > 0 && i < graph_.permutations.size() / robots_; ++i) {
+    permutation_ids_.emplace(pack_permutation(graph_.permutations.data() + i * robots_, robots_),
+                             static_cast<std::uint32_t>(i));
+  }
+}
+
 void Explorer::record(const ActionRecord& a) {
   admit_growth(graph_.targets, a.count);
   admit_growth(graph_.target_probability, a.count);
@@ -57,6 +84,7 @@ void Explorer::record(const ActionRecord& a) {
   admit_growth(graph_.action_escape, 1);
   admit_growth(graph_.action_coins, 1);
   admit_growth(graph_.target_begin, 1);
+  if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, a.count);
   ActionInfo info;
   info.robot = static_cast<std::uint16_t>(a.robot);
   info.compute = a.compute;
@@ -72,6 +100,7 @@ void Explorer::record(const ActionRecord& a) {
     if (a.targets[i]) {
       graph_.targets.push_back(*a.targets[i]);
       graph_.target_probability.push_back(value_id(*a.probabilities[i]));
+      if (graph_.robot_symmetry) graph_.target_permutation.push_back(permutation_id(a.positions + i * robots_));
     } else {
       info.escape = true;
       if (!escape) escape = Rational(0);
@@ -104,6 +133,15 @@ void Explorer::start_from(const Configuration& start) {
   graph_ = GameGraph{};
   graph_.robots = robots_;
   index_values();
+  const bool symmetric = generator_.symmetry() == RobotSymmetry::robots;
+  if (symmetric && robots_ > kMaxSymmetricRobots) {
+    throw InputError("--symmetry robots supports at most " + std::to_string(kMaxSymmetricRobots) + " robots");
+  }
+  graph_.robot_symmetry = symmetric;
+  if (symmetric) {
+    for (std::size_t k = 0; k < robots_; ++k) graph_.permutations.push_back(static_cast<std::uint16_t>(k));
+  }
+  index_permutations();
   store_ = StateStore{};
   stats_ = ExplorationStats{};
   depth_.clear();
@@ -114,13 +152,22 @@ void Explorer::start_from(const Configuration& start) {
   finished_ = false;
   work_.integer_states = 0;
   work_.exact_fallbacks = 0;
-  const Canonical s0 = canonical_form(start, generator_.quotient());
-  start_map_ = s0.map;
   std::string enc;
-  encode_configuration(s0.configuration, enc);
+  if (symmetric) {
+    const SymmetricCanonical s0 = symmetric_canonical_form(start, generator_.quotient());
+    start_map_ = s0.map;
+    start_position_ = s0.position;
+    encode_configuration(s0.configuration, enc);
+  } else {
+    const Canonical s0 = canonical_form(start, generator_.quotient());
+    start_map_ = s0.map;
+    start_position_.resize(robots_);
+    for (std::size_t k = 0; k < robots_; ++k) start_position_[k] = static_cast<std::uint16_t>(k);
+    encode_configuration(s0.configuration, enc);
+  }
   store_.insert(enc);
   depth_.push_back(0);
-  graph_.collision.push_back(has_collision(s0.configuration));
+  graph_.collision.push_back(has_collision(start));
 }
 
 void Explorer::explore(const Configuration& start, const Goal& goal, const Probe& probe) {
@@ -181,7 +228,7 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
 Explorer::Mark Explorer::mark() const {
   return {store_.size(), graph_.actions.size(), graph_.targets.size(), graph_.values.size(), stats_.transitions, stats_.dropped,
           stats_.truncated_actions, stats_.max_depth_reached, work_.integer_states, work_.exact_fallbacks,
-          store_full_};
+          graph_.permutations.size(), store_full_};
 }
 
 void Explorer::rollback(const Mark& m) {
@@ -192,6 +239,13 @@ void Explorer::rollback(const Mark& m) {
   graph_.target_begin.resize(m.actions + 1);
   graph_.targets.resize(m.targets);
   graph_.target_probability.resize(m.targets);
+  if (graph_.robot_symmetry) graph_.target_permutation.resize(m.targets);
+  // Permutations first met in the rolled-back state leave the table, as
+  // the values do.
+  if (graph_.permutations.size() > m.permutations) {
+    graph_.permutations.resize(m.permutations);
+    index_permutations();
+  }
   graph_.action_escape.resize(m.actions);
   graph_.action_coins.resize(m.actions);
   // Values first met in the rolled-back state leave the table too: a
@@ -404,6 +458,8 @@ void Explorer::save(CheckpointWriter& out) const {
   out.raw_vector(graph_.target_probability);
   out.raw_vector(graph_.action_escape);
   out.raw_vector(graph_.action_coins);
+  out.raw_vector(graph_.target_permutation);
+  out.raw_vector(graph_.permutations);
   // The exact values as text (format_rational), one string each.
   out.u64(graph_.values.size());
   for (const Rational& v : graph_.values) out.str(format_rational(v));
@@ -451,6 +507,17 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   graph_.target_probability = in.raw_vector<std::uint32_t>(graph_.targets.size());
   graph_.action_escape = in.raw_vector<std::uint32_t>(actions);
   graph_.action_coins = in.raw_vector<std::uint32_t>(actions);
+  graph_.target_permutation = in.raw_vector<std::uint32_t>(graph_.targets.size());
+  graph_.permutations = in.raw_vector<std::uint16_t>(std::numeric_limits<std::size_t>::max() / 4);
+  if (graph_.robot_symmetry != (graph_.target_permutation.size() == graph_.targets.size() && !graph_.permutations.empty()) ||
+      (!graph_.robot_symmetry && !graph_.target_permutation.empty()) || graph_.permutations.size() % robots_ != 0) {
+    inconsistent("permutations");
+  }
+  for (std::uint32_t p : graph_.target_permutation) {
+    if (p >= graph_.permutations.size() / robots_) inconsistent("permutations");
+  }
+  for (std::uint16_t v : graph_.permutations) if (v >= robots_) inconsistent("permutations");
+  index_permutations();
   const std::size_t values = in.u64();
   if (values == 0 || values > graph_.targets.size() + 2 * actions + 1) inconsistent("values");
   graph_.values.clear();

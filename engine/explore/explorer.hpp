@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 
@@ -60,9 +61,16 @@ struct ExplorationStats {
 
 class Explorer {
 public:
+  /// `symmetry`: states modulo the robots' permutations too (at most
+  /// kMaxSymmetricRobots robots); the graph then records every target's
+  /// permutation (GameGraph::robot_symmetry).
   Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {},
-           ArithmeticPath path = ArithmeticPath::integer_first)
-      : generator_(g, q, l.max_coord_bits, path), limits_(l), progress_(p) {}
+           ArithmeticPath path = ArithmeticPath::integer_first, RobotSymmetry symmetry = RobotSymmetry::none)
+      : generator_(g, q, l.max_coord_bits, path, symmetry), limits_(l), progress_(p) {}
+
+  /// The largest number of robots robot symmetry supports (a permutation
+  /// is packed in 64 bits for its table).
+  static constexpr std::size_t kMaxSymmetricRobots = 16;
 
   using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
   using Probe = std::function<bool(const GameGraph&)>;
@@ -114,6 +122,10 @@ public:
   Configuration state(StateId id) const { return decode_configuration(store_.encoding(id), robots_); }
   /// The map sending the start configuration onto state 0.
   const Similarity& start_map() const { return start_map_; }
+  /// With robot symmetry, start robot k is at position start_position()[k]
+  /// of state 0 (the identity without symmetry).
+  const std::vector<std::uint16_t>& start_position() const { return start_position_; }
+  RobotSymmetry symmetry() const { return generator_.symmetry(); }
 
   /// States whose successors the integer path computed, and successors
   /// that needed the exact fallback (for reports and tests).
@@ -123,7 +135,8 @@ public:
 private:
   /// What a state adds, to be rolled back when a limit stops its expansion.
   struct Mark {
-    std::size_t states, actions, targets, values, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
+    std::size_t states, actions, targets, values, transitions, dropped, truncated, max_depth, integer_states, fallbacks,
+        permutations;
     bool store_full;
   };
   void start_from(const Configuration& start);
@@ -157,6 +170,11 @@ private:
   std::uint32_t value_id(const Rational& v);
   /// Rebuilds value_ids_ from graph_.values (after a restore).
   void index_values();
+  /// The index of the permutation `p` (robots_ entries) in
+  /// graph_.permutations, appended when new.
+  std::uint32_t permutation_id(const std::uint16_t* p);
+  /// Rebuilds permutation_ids_ from graph_.permutations.
+  void index_permutations();
 
   NextStateGenerator generator_;
   ExplorationLimits limits_;
@@ -169,6 +187,8 @@ private:
   std::map<Rational, std::uint32_t> value_ids_;  ///< graph_.values -> index
   ExplorationStats stats_;
   Similarity start_map_;
+  std::vector<std::uint16_t> start_position_;
+  std::unordered_map<std::uint64_t, std::uint32_t> permutation_ids_;  ///< packed permutation -> index
   // The breadth-first search between two states (what save() writes).
   std::vector<std::uint32_t> depth_;  ///< per stored state
   StateId cursor_ = 0;                ///< the next state to expand

@@ -29,6 +29,10 @@ void Workspace::release() {
   patches = {};
   patch_slots.release();
   probability_ids.clear();
+  position = {};
+  positions = {};
+  local_permutations = {};
+  outcome_ids = {};
 }
 
 namespace {
@@ -71,6 +75,39 @@ bool first_of_equal(std::vector<std::uint64_t>& keys, IdTable& table, std::size_
 
 }  // namespace
 
+std::optional<StateId> NextStateGenerator::found(std::optional<StateId> id, Workspace& w) const {
+  if (!id) {
+    for (std::size_t k = 0; k < w.position.size(); ++k) w.position[k] = static_cast<std::uint16_t>(k);
+  }
+  return id;
+}
+
+void NextStateGenerator::reset_keys(Workspace& w) const {
+  w.local_permutations.clear();
+  w.outcome_ids.clear();
+}
+
+std::uint32_t NextStateGenerator::local_permutation(Workspace& w) const {
+  // A state's successors have few distinct permutations (at most n!, a
+  // handful in practice), so a linear search is the cheapest table.
+  const std::size_t n = w.position.size();
+  const std::size_t count = n == 0 ? 0 : w.local_permutations.size() / n;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (std::equal(w.position.begin(), w.position.end(), w.local_permutations.begin() + static_cast<std::ptrdiff_t>(i * n))) {
+      return static_cast<std::uint32_t>(i);
+    }
+  }
+  w.local_permutations.insert(w.local_permutations.end(), w.position.begin(), w.position.end());
+  return static_cast<std::uint32_t>(count);
+}
+
+std::uint32_t NextStateGenerator::outcome_key(std::uint32_t probability, std::uint32_t permutation,
+                                              Workspace& w) const {
+  if (symmetry_ == RobotSymmetry::none) return probability;
+  const std::uint64_t pair = (static_cast<std::uint64_t>(probability) << 32) | permutation;
+  return w.outcome_ids.emplace(pair, static_cast<std::uint32_t>(w.outcome_ids.size())).first->second;
+}
+
 void NextStateGenerator::expand(std::string_view bytes, std::size_t robots, const IdOf& id_of, bool exact_needed,
                                 Workspace& w, const std::function<void(const ActionRecord&)>& sink) const {
   // The store may grow while this state is expanded: work on a copy.
@@ -100,6 +137,7 @@ void NextStateGenerator::expand(std::string_view bytes, std::size_t robots, cons
     r.probabilities = w.probabilities.data();
     r.residual = &a.action.residual;
     r.coins = &w.coins;
+    r.positions = a.positions.empty() ? nullptr : a.positions.data();
     r.exact = &a;
     sink(r);
   }
@@ -118,6 +156,8 @@ std::vector<ExpandedAction> NextStateGenerator::expand_exact(const Configuration
   w.keys.clear();
   w.key_slots.reset(generated.size());
   w.probability_ids.clear();
+  reset_keys(w);
+  const bool symmetric = symmetry_ == RobotSymmetry::robots;
   auto probability_id = [&](const Rational& p) {
     return w.probability_ids.emplace(p, static_cast<std::uint32_t>(w.probability_ids.size())).first->second;
   };
@@ -131,8 +171,16 @@ std::vector<ExpandedAction> NextStateGenerator::expand_exact(const Configuration
     for (const GeneratedOutcome& o : a.outcomes) {
       const std::optional<StateId> id = successor_id(c, ic, k, o.robot, id_of, w);
       e.targets.push_back(id);
-      if (with_maps) e.maps.push_back(canonical_form(successor(c, a, o), quotient_).map);
-      w.keys.push_back(key_entry(id, probability_id(o.probability)));
+      std::uint32_t permutation = 0;
+      if (symmetric) {
+        e.positions.insert(e.positions.end(), w.position.begin(), w.position.end());
+        permutation = local_permutation(w);
+      }
+      if (with_maps) {
+        e.maps.push_back(symmetric ? symmetric_canonical_form(successor(c, a, o), quotient_).map
+                                   : canonical_form(successor(c, a, o), quotient_).map);
+      }
+      w.keys.push_back(key_entry(id, outcome_key(probability_id(o.probability), permutation, w)));
     }
     if (!first_of_equal(w.keys, w.key_slots, at)) continue;
     e.action = std::move(a);
@@ -148,6 +196,8 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
   if (!w.fast->actions(c, w.actions)) return false;
   w.keys.clear();
   w.key_slots.reset(w.actions.actions.size());
+  reset_keys(w);
+  const bool symmetric = symmetry_ == RobotSymmetry::robots;
   // Many frames send an outcome to the same point (every frame that makes
   // some outcome land on a given point of interest), so equal patches are
   // frequent: their successor is encoded and looked up once per state.
@@ -156,14 +206,21 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
   for (const IntegerAction& a : w.actions.actions) {
     w.targets.clear();
     w.probabilities.clear();
+    w.positions.clear();
     const std::size_t at = w.keys.size();
     begin_key(w.keys, a.robot, a.compute, a.residual, a.end - a.begin);
     for (std::uint32_t i = a.begin; i < a.end; ++i) {
       const IntegerOutcome& o = w.actions.outcomes[i];
-      const std::optional<StateId> id = patch_id(c, a.robot, o, id_of, w);
+      std::uint32_t permutation = 0;
+      const std::optional<StateId> id = patch_id(c, a.robot, o, id_of, w, permutation);
       w.targets.push_back(id);
       w.probabilities.push_back(&w.fast->probability(o.probability));
-      w.keys.push_back(key_entry(id, o.probability));
+      if (symmetric) {
+        const std::size_t n = c.points.size() / 2;
+        const auto from = w.local_permutations.begin() + static_cast<std::ptrdiff_t>(permutation * n);
+        w.positions.insert(w.positions.end(), from, from + static_cast<std::ptrdiff_t>(n));
+      }
+      w.keys.push_back(key_entry(id, outcome_key(o.probability, permutation, w)));
     }
     if (!first_of_equal(w.keys, w.key_slots, at)) continue;
     ActionRecord r;
@@ -175,13 +232,15 @@ bool NextStateGenerator::expand_integer(const IntegerConfiguration& c, const IdO
     r.probabilities = w.probabilities.data();
     r.residual = &w.fast->probability(a.residual);
     r.coins = &w.fast->probability(a.coins);
+    r.positions = symmetric ? w.positions.data() : nullptr;
     sink(r);
   }
   return true;
 }
 
 std::optional<StateId> NextStateGenerator::patch_id(const IntegerConfiguration& c, int robot, const IntegerOutcome& o,
-                                                    const IdOf& id_of, Workspace& w) const {
+                                                    const IdOf& id_of, Workspace& w,
+                                                    std::uint32_t& permutation) const {
   std::uint64_t h = kFnvBasis;
   for (const std::int64_t v : {static_cast<std::int64_t>(robot), o.mult, o.l.x, o.l.y, o.d.x, o.d.y}) {
     h = fnv_mix(h, static_cast<std::uint64_t>(v));
@@ -190,12 +249,17 @@ std::optional<StateId> NextStateGenerator::patch_id(const IntegerConfiguration& 
     const Workspace::Patch& p = w.patches[i];
     return p.robot == robot && p.outcome.mult == o.mult && p.outcome.l == o.l && p.outcome.d == o.d;
   });
-  if (w.patch_slots.at(slot) != IdTable::kEmpty) return w.patches[w.patch_slots.at(slot)].id;
+  if (w.patch_slots.at(slot) != IdTable::kEmpty) {
+    const Workspace::Patch& p = w.patches[w.patch_slots.at(slot)];
+    permutation = p.permutation;
+    return p.id;
+  }
   bool exact = false;
   const std::optional<StateId> id = successor_id(c, robot, o, id_of, w, &exact);
   w.exact_fallbacks += exact;
+  permutation = symmetry_ == RobotSymmetry::robots ? local_permutation(w) : 0;
   w.patch_slots.set(slot, static_cast<std::uint32_t>(w.patches.size()));
-  w.patches.push_back({robot, o, id});
+  w.patches.push_back({robot, o, id, permutation});
   return id;
 }
 
@@ -220,11 +284,11 @@ std::optional<StateId> NextStateGenerator::successor_id(const IntegerConfigurati
     }
     s.points[kk] = o.l;
     s.points[kk + 1] = o.d;
-    r = encode_canonical(s, quotient_, max_coord_bits_, w.encoding);
+    r = encode_canonical(s, quotient_, symmetry_, max_coord_bits_, w.encoding, w.position);
   } catch (const IntegerOverflow&) {
   }
-  if (r == IntegerEncoding::within) return id_of(w.encoding);
-  if (r == IntegerEncoding::too_large) return std::nullopt;
+  if (r == IntegerEncoding::within) return found(id_of(w.encoding), w);
+  if (r == IntegerEncoding::too_large) return found(std::nullopt, w);
   // A value left the integer ranges: the same successor in GMP rationals.
   if (exact) *exact = true;
   const mpz_class den = mpz_class(static_cast<long>(c.den)) * static_cast<long>(o.mult);
@@ -241,8 +305,10 @@ std::optional<StateId> NextStateGenerator::exact_successor_id(Configuration c, i
                                                               const IdOf& id_of, Workspace& w) const {
   c[static_cast<std::size_t>(k)] = r;
   w.encoding.clear();
-  if (encode_canonical(c, quotient_, w.encoding) <= max_coord_bits_) return id_of(w.encoding);
-  return std::nullopt;
+  if (encode_canonical(c, quotient_, symmetry_, w.encoding, w.position) <= max_coord_bits_) {
+    return found(id_of(w.encoding), w);
+  }
+  return found(std::nullopt, w);
 }
 
 std::optional<StateId> NextStateGenerator::successor_id(const Configuration& c,

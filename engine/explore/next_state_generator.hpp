@@ -20,6 +20,7 @@
 
 #include <functional>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,11 @@ struct ExpandedAction {
   GeneratedAction action;
   std::vector<std::optional<StateId>> targets;
   std::vector<Similarity> maps;  ///< filled by NextStateGenerator::expand_exact() with maps only
+  /// With robot symmetry, `robots` entries per outcome (parallel to
+  /// `targets`): the robot at position j of the outcome's successor sits at
+  /// position positions[robots * i + j] of its target state (the identity
+  /// for a dropped one).  Empty without symmetry.
+  std::vector<std::uint16_t> positions;
   bool escape() const;
 };
 
@@ -59,6 +65,9 @@ struct ActionRecord {
   const Rational* const* probabilities = nullptr;
   const Rational* residual = nullptr;  ///< the mass cut off by Expansion::max_outcomes (0 if none)
   const Rational* coins = nullptr;     ///< expected coins of the action: sum of probability x coins
+  /// With robot symmetry: `robots` entries per outcome, as
+  /// ExpandedAction::positions; nullptr without symmetry.
+  const std::uint16_t* positions = nullptr;
   /// The action in GMP rationals when the exact path expanded the state
   /// (what a goal reads), nullptr on the integer path.
   const ExpandedAction* exact = nullptr;
@@ -86,6 +95,7 @@ private:
     int robot;
     IntegerOutcome outcome;
     std::optional<StateId> id;
+    std::uint32_t permutation;  ///< local id (robot symmetry), see local_permutations
   };
   std::optional<IntegerSuccessors> fast;  ///< built on first use by an integer expansion
   IntegerActions actions;
@@ -102,14 +112,23 @@ private:
   IdTable key_slots;
   /// Probability ids of the exact path (the integer path has its own).
   std::map<Rational, std::uint32_t> probability_ids;
+  /// Robot symmetry: the permutation of the last successor encoded, those
+  /// of the action being recorded, the distinct permutations of this state
+  /// (local ids, for the keys of equal actions) and the local ids of
+  /// (probability, permutation) pairs that the keys hold.
+  std::vector<std::uint16_t> position, positions, local_permutations;
+  std::unordered_map<std::uint64_t, std::uint32_t> outcome_ids;
 };
 
 class NextStateGenerator {
 public:
   /// `g` must outlive this object.  `max_coord_bits`: successors with larger
   /// canonical coordinates are dropped (no id).
-  NextStateGenerator(const SuccessorGenerator& g, Quotient q, std::size_t max_coord_bits, ArithmeticPath path)
-      : gen_(g), quotient_(q), max_coord_bits_(max_coord_bits), path_(path),
+  /// `symmetry`: states modulo the robots' permutations too; every target
+  /// then comes with its permutation.
+  NextStateGenerator(const SuccessorGenerator& g, Quotient q, std::size_t max_coord_bits, ArithmeticPath path,
+                     RobotSymmetry symmetry = RobotSymmetry::none)
+      : gen_(g), quotient_(q), max_coord_bits_(max_coord_bits), path_(path), symmetry_(symmetry),
         integer_(path == ArithmeticPath::integer_first &&
                  IntegerSuccessors::covers(g.model(), g.algorithm(), g.proposals())) {}
 
@@ -132,12 +151,13 @@ public:
 
   const SuccessorGenerator& generator() const { return gen_; }
   Quotient quotient() const { return quotient_; }
+  RobotSymmetry symmetry() const { return symmetry_; }
 
 private:
   bool expand_integer(const IntegerConfiguration& c, const IdOf& id_of, Workspace& w,
                       const std::function<void(const ActionRecord&)>& sink) const;
   std::optional<StateId> patch_id(const IntegerConfiguration& c, int robot, const IntegerOutcome& o,
-                                  const IdOf& id_of, Workspace& w) const;
+                                  const IdOf& id_of, Workspace& w, std::uint32_t& permutation) const;
   std::optional<StateId> successor_id(const IntegerConfiguration& c, int k, const IntegerOutcome& o,
                                       const IdOf& id_of, Workspace& w, bool* exact) const;
   std::optional<StateId> exact_successor_id(Configuration c, int k, const Robot& r, const IdOf& id_of,
@@ -145,10 +165,25 @@ private:
   std::optional<StateId> successor_id(const Configuration& c, const std::optional<IntegerConfiguration>& ic, int k,
                                       const Robot& r, const IdOf& id_of, Workspace& w) const;
 
+  /// The key entry of an outcome with probability id `probability`: that
+  /// id without symmetry; with it, a local id of the pair (probability,
+  /// w.position), so that equal actions onto the same classes with other
+  /// permutations stay apart (they are different actions of the lift).
+  std::uint32_t outcome_key(std::uint32_t probability, std::uint32_t permutation, Workspace& w) const;
+  /// The local id of w.position among this state's permutations.
+  std::uint32_t local_permutation(Workspace& w) const;
+  /// `id`, with w.position the identity when it is nothing (a dropped
+  /// successor has no target state, so its permutation is the identity in
+  /// keys and records alike).
+  std::optional<StateId> found(std::optional<StateId> id, Workspace& w) const;
+  /// Starts a state's keys: clears the local permutation and pair ids.
+  void reset_keys(Workspace& w) const;
+
   const SuccessorGenerator& gen_;
   Quotient quotient_;
   std::size_t max_coord_bits_;
   ArithmeticPath path_;
+  RobotSymmetry symmetry_;
   bool integer_;  ///< the integer path covers this setting
 };
 

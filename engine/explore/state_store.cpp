@@ -1,6 +1,7 @@
 #include "engine/explore/state_store.hpp"
 
 #include "engine/io/checkpoint.hpp"
+#include "geometry/errors.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -152,39 +153,11 @@ std::size_t bit_length(u128 v) {
 /// given, receives coordinate_bits() itself (which costs a gcd per value, so
 /// the search asks only for the comparison, decided from an upper bound
 /// whenever it can).
-bool encode_integers(const GaussianInteger* pts, std::size_t m, std::int64_t den, Quotient q, std::string& out,
-                     std::size_t max_bits, bool& within, std::size_t* exact_bits) {
-  if (m > 64) return false;
-  std::size_t first = m;
-  for (std::size_t i = 1; i < m; ++i) {
-    if (pts[i] != pts[0]) { first = i; break; }
-  }
-  i128 vx[64], vy[64];
-  i128 n;
-  if (first == m || q == Quotient::translation) {
-    for (std::size_t i = 0; i < m; ++i) {
-      vx[i] = static_cast<i128>(pts[i].x) - pts[0].x;
-      vy[i] = static_cast<i128>(pts[i].y) - pts[0].y;
-    }
-    n = den;
-  } else {
-    const i128 dx = static_cast<i128>(pts[first].x) - pts[0].x, dy = static_cast<i128>(pts[first].y) - pts[0].y;
-    n = dx * dx + dy * dy;
-    bool seen_im = false, mirror = false;
-    for (std::size_t i = 0; i < m; ++i) {
-      const i128 wx = static_cast<i128>(pts[i].x) - pts[0].x, wy = static_cast<i128>(pts[i].y) - pts[0].y;
-      // (wx + i wy)(dx - i dy)
-      vx[i] = wx * dx + wy * dy;
-      vy[i] = wy * dx - wx * dy;
-      // The mirrored image is the conjugate: it is smaller exactly when the
-      // first non-zero imaginary part (in the order lx0, ly0, dx0, ...) is
-      // positive.  Ties keep the direct image.
-      if (!seen_im && vy[i] != 0) { seen_im = true; mirror = vy[i] > 0; }
-    }
-    if (q == Quotient::similarity && mirror) {
-      for (std::size_t i = 0; i < m; ++i) vy[i] = -vy[i];
-    }
-  }
+/// The common tail of the integer encoders: the values vx, vy over the
+/// denominator n (in stored order, index 0 the origin) reduced by their
+/// gcd, checked against the small range and appended.
+bool emit_reduced(i128* vx, i128* vy, std::size_t m, i128 n, std::string& out, std::size_t max_bits, bool& within,
+                  std::size_t* exact_bits) {
   u128 g = static_cast<u128>(n);
   for (std::size_t i = 0; i < m && g != 1; ++i) g = gcd128(gcd128(g, abs128(vx[i])), abs128(vy[i]));
   const i128 gi = static_cast<i128>(g);
@@ -224,6 +197,177 @@ bool encode_integers(const GaussianInteger* pts, std::size_t m, std::int64_t den
   return true;
 }
 
+
+bool encode_integers(const GaussianInteger* pts, std::size_t m, std::int64_t den, Quotient q, std::string& out,
+                     std::size_t max_bits, bool& within, std::size_t* exact_bits) {
+  if (m > 64) return false;
+  std::size_t first = m;
+  for (std::size_t i = 1; i < m; ++i) {
+    if (pts[i] != pts[0]) { first = i; break; }
+  }
+  i128 vx[64], vy[64];
+  i128 n;
+  if (first == m || q == Quotient::translation) {
+    for (std::size_t i = 0; i < m; ++i) {
+      vx[i] = static_cast<i128>(pts[i].x) - pts[0].x;
+      vy[i] = static_cast<i128>(pts[i].y) - pts[0].y;
+    }
+    n = den;
+  } else {
+    const i128 dx = static_cast<i128>(pts[first].x) - pts[0].x, dy = static_cast<i128>(pts[first].y) - pts[0].y;
+    n = dx * dx + dy * dy;
+    bool seen_im = false, mirror = false;
+    for (std::size_t i = 0; i < m; ++i) {
+      const i128 wx = static_cast<i128>(pts[i].x) - pts[0].x, wy = static_cast<i128>(pts[i].y) - pts[0].y;
+      // (wx + i wy)(dx - i dy)
+      vx[i] = wx * dx + wy * dy;
+      vy[i] = wy * dx - wx * dy;
+      // The mirrored image is the conjugate: it is smaller exactly when the
+      // first non-zero imaginary part (in the order lx0, ly0, dx0, ...) is
+      // positive.  Ties keep the direct image.
+      if (!seen_im && vy[i] != 0) { seen_im = true; mirror = vy[i] > 0; }
+    }
+    if (q == Quotient::similarity && mirror) {
+      for (std::size_t i = 0; i < m; ++i) vy[i] = -vy[i];
+    }
+  }
+  return emit_reduced(vx, vy, m, n, out, max_bits, within, exact_bits);
+}
+
+/// The unsigned 256-bit product of a and b, as (hi, lo).
+void mul_wide(u128 a, u128 b, u128& hi, u128& lo) {
+  const u128 mask = (static_cast<u128>(1) << 64) - 1;
+  const u128 a0 = a & mask, a1 = a >> 64, b0 = b & mask, b1 = b >> 64;
+  const u128 p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const u128 mid = (p00 >> 64) + (p01 & mask) + (p10 & mask);
+  lo = (p00 & mask) | (mid << 64);
+  hi = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
+}
+
+/// The sign of a/n - b/m, for n, m > 0 below 2^126 and |a|, |b| below 2^127.
+int compare_fractions(i128 a, i128 n, i128 b, i128 m) {
+  if (n == m) return a < b ? -1 : (a > b ? 1 : 0);
+  const int sa = (a > 0) - (a < 0), sb = (b > 0) - (b < 0);
+  if (sa != sb) return sa < sb ? -1 : 1;
+  if (sa == 0) return 0;
+  u128 h1, l1, h2, l2;
+  mul_wide(abs128(a), static_cast<u128>(m), h1, l1);
+  mul_wide(abs128(b), static_cast<u128>(n), h2, l2);
+  const int mag = h1 != h2 ? (h1 < h2 ? -1 : 1) : (l1 != l2 ? (l1 < l2 ? -1 : 1) : 0);
+  return sa > 0 ? mag : -mag;
+}
+
+/// The integer path of the permutation-aware canonical form: the same
+/// candidates in the same order as symmetric_canonical_form()
+/// (geometry/canonical_form.hpp), each an exact map onto Gaussian integers
+/// over its own denominator, compared across candidates by exact cross
+/// multiplication (256-bit products), then encoded as encode_integers()
+/// encodes.  `position[k]` receives the index of robot k in the result.
+bool encode_integers_symmetric(const GaussianInteger* pts, std::size_t m, std::int64_t den, Quotient q,
+                               std::string& out, std::size_t max_bits, bool& within, std::size_t* exact_bits,
+                               std::uint16_t* position) {
+  if (m > 64) return false;
+  const std::size_t n = m / 2;
+  i128 bx[64], by[64], bn = 1;  // the best candidate so far, in listed order
+  std::uint16_t border[32];
+  bool have = false;
+  i128 cx[64], cy[64];  // the current candidate's images, by point index
+  std::uint16_t order[32];
+  // kind 0: translation; 1: direct; 2: mirrored.
+  auto consider = [&](std::size_t a, i128 dx, i128 dy, i128 nn, int kind) {
+    const i128 x0 = pts[2 * a].x, y0 = pts[2 * a].y;
+    auto image = [&](std::size_t i) {
+      const i128 wx = static_cast<i128>(pts[i].x) - x0, wy = static_cast<i128>(pts[i].y) - y0;
+      if (kind == 0) {
+        cx[i] = wx;
+        cy[i] = wy;
+      } else {
+        cx[i] = wx * dx + wy * dy;
+        cy[i] = kind == 1 ? wy * dx - wx * dy : wx * dy - wy * dx;
+      }
+    };
+    // The anchor's destination comes first in the order after l0 = 0: most
+    // candidates are decided by it alone.
+    image(2 * a + 1);
+    bool smaller = !have;
+    if (have) {
+      int c = compare_fractions(cx[2 * a + 1], nn, bx[1], bn);
+      if (c == 0) c = compare_fractions(cy[2 * a + 1], nn, by[1], bn);
+      if (c > 0) return;
+      smaller = c < 0;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i != 2 * a + 1) image(i);
+    }
+    // The other robots sorted by their images (all over nn), stably: an
+    // insertion sort in label order, as std::stable_sort orders them.
+    order[0] = static_cast<std::uint16_t>(a);
+    std::size_t k = 1;  // order[1, k) is sorted
+    for (std::size_t r = 0; r < n; ++r) {
+      if (r == a) continue;
+      auto less = [&](std::size_t u, std::size_t v) {
+        for (std::size_t t = 0; t < 2; ++t) {
+          if (cx[2 * u + t] != cx[2 * v + t]) return cx[2 * u + t] < cx[2 * v + t];
+          if (cy[2 * u + t] != cy[2 * v + t]) return cy[2 * u + t] < cy[2 * v + t];
+        }
+        return false;
+      };
+      std::size_t j = k++;
+      while (j > 1 && less(r, order[j - 1])) {
+        order[j] = order[j - 1];
+        --j;
+      }
+      order[j] = static_cast<std::uint16_t>(r);
+    }
+    if (!smaller) {
+      // Equal destinations of the anchor: compare the rest in listed order.
+      int c = 0;
+      for (std::size_t i = 1; i < n && c == 0; ++i) {
+        const std::size_t r = order[i];
+        for (std::size_t t = 0; t < 2 && c == 0; ++t) {
+          c = compare_fractions(cx[2 * r + t], nn, bx[2 * i + t], bn);
+          if (c == 0) c = compare_fractions(cy[2 * r + t], nn, by[2 * i + t], bn);
+        }
+      }
+      if (c >= 0) return;
+    }
+    have = true;
+    bn = nn;
+    border[0] = static_cast<std::uint16_t>(a);
+    bx[0] = cx[2 * a];
+    by[0] = cy[2 * a];
+    bx[1] = cx[2 * a + 1];
+    by[1] = cy[2 * a + 1];
+    for (std::size_t i = 1; i < n; ++i) {
+      border[i] = order[i];
+      for (std::size_t t = 0; t < 2; ++t) {
+        bx[2 * i + t] = cx[2 * order[i] + t];
+        by[2 * i + t] = cy[2 * order[i] + t];
+      }
+    }
+  };
+  for (std::size_t a = 0; a < n; ++a) {
+    const GaussianInteger x0 = pts[2 * a];
+    bool any = false;
+    if (q != Quotient::translation) {
+      for (std::size_t i = 0; i < m; ++i) {
+        if (pts[i] == x0) continue;
+        bool seen = false;
+        for (std::size_t j = 0; j < i && !seen; ++j) seen = pts[j] == pts[i];
+        if (seen) continue;
+        any = true;
+        const i128 dx = static_cast<i128>(pts[i].x) - x0.x, dy = static_cast<i128>(pts[i].y) - x0.y;
+        const i128 nn = dx * dx + dy * dy;
+        consider(a, dx, dy, nn, 1);
+        if (q == Quotient::similarity) consider(a, dx, dy, nn, 2);
+      }
+    }
+    if (!any) consider(a, 0, 0, den, 0);
+  }
+  for (std::size_t i = 0; i < n; ++i) position[border[i]] = static_cast<std::uint16_t>(i);
+  return emit_reduced(bx, by, m, bn, out, max_bits, within, exact_bits);
+}
+
 }  // namespace
 
 std::size_t encode_canonical(const Configuration& c, Quotient q, std::string& out) {
@@ -238,6 +382,47 @@ IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, std:
   bool within = false;
   const std::size_t size = out.size();
   if (!encode_integers(c.points.data(), c.points.size(), c.den, q, out, max_bits, within, nullptr)) {
+    return IntegerEncoding::overflow;
+  }
+  if (within) return IntegerEncoding::within;
+  out.resize(size);
+  return IntegerEncoding::too_large;
+}
+
+RobotSymmetry parse_robot_symmetry(const std::string& s) {
+  if (s == "none") return RobotSymmetry::none;
+  if (s == "robots") return RobotSymmetry::robots;
+  throw InputError("unknown --symmetry '" + excerpt(s) + "' (expected none or robots)");
+}
+
+std::string to_string(RobotSymmetry s) { return s == RobotSymmetry::robots ? "robots" : "none"; }
+
+std::size_t encode_canonical(const Configuration& c, Quotient q, RobotSymmetry sym, std::string& out,
+                             std::vector<std::uint16_t>& position) {
+  if (sym == RobotSymmetry::none) {
+    position.resize(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) position[k] = static_cast<std::uint16_t>(k);
+    return encode_canonical(c, q, out);
+  }
+  // The reference: GMP rationals only, independent of the integer encoder.
+  SymmetricCanonical can = symmetric_canonical_form(c, q);
+  encode_configuration(can.configuration, out);
+  position = std::move(can.position);
+  return coordinate_bits(can.configuration);
+}
+
+IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, RobotSymmetry sym, std::size_t max_bits,
+                                 std::string& out, std::vector<std::uint16_t>& position) {
+  const std::size_t n = c.points.size() / 2;
+  position.resize(n);
+  if (sym == RobotSymmetry::none) {
+    for (std::size_t k = 0; k < n; ++k) position[k] = static_cast<std::uint16_t>(k);
+    return encode_canonical(c, q, max_bits, out);
+  }
+  bool within = false;
+  const std::size_t size = out.size();
+  if (!encode_integers_symmetric(c.points.data(), c.points.size(), c.den, q, out, max_bits, within, nullptr,
+                                 position.data())) {
     return IntegerEncoding::overflow;
   }
   if (within) return IntegerEncoding::within;

@@ -45,6 +45,32 @@ enum class IntegerEncoding {
 /// c.points.size() <= 64 (more gives `overflow`).  Cost: O(n) gcds.
 IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, std::size_t max_bits, std::string& out);
 
+/// Whether the states are also taken modulo permutations of the robots
+/// (docs/explorer.md, "Robot symmetry").  Sound only for questions that
+/// never name robots: the search decides where it applies.
+enum class RobotSymmetry {
+  none,    ///< labelled robots: the canonical form of geometry/canonical_form.hpp
+  robots,  ///< the permutation-aware form symmetric_canonical_form()
+};
+RobotSymmetry parse_robot_symmetry(const std::string& s);  ///< "none" | "robots"; throws InputError
+std::string to_string(RobotSymmetry s);
+
+/// encode_canonical(c, q, out) for `none`; for `robots` the encoding of
+/// symmetric_canonical_form(c, q).configuration, in GMP rationals only (the
+/// reference).  `position[k]` receives the index of robot k in the encoded
+/// state (the identity for `none`).  Returns coordinate_bits() of it.
+/// Cost: O(n) rational operations (`none`), O(n^3 log n) (`robots`).
+std::size_t encode_canonical(const Configuration& c, Quotient q, RobotSymmetry sym, std::string& out,
+                             std::vector<std::uint16_t>& position);
+
+/// The same bytes and permutation as the reference above, in 64/128-bit
+/// integers (with 256-bit comparisons), as encode_canonical(c, q, max_bits,
+/// out) does for `none`.  Precondition: c.points.size() <= 64.
+/// Cost: O(n^3) integer operations (`robots`), no allocation beyond `out`
+/// and `position`.
+IntegerEncoding encode_canonical(const IntegerConfiguration& c, Quotient q, RobotSymmetry sym, std::size_t max_bits,
+                                 std::string& out, std::vector<std::uint16_t>& position);
+
 /// Inverse of encode_configuration for `n` robots as integers over the
 /// stored denominator, into `out` (whose buffer is reused); false when a
 /// value is stored in the large form.

@@ -83,6 +83,11 @@ public:
   /// The explorer's probe of the partial graph (Explorer::explore).
   /// Default: none.
   virtual Explorer::Probe probe() const { return nullptr; }
+  /// Whether the question is unchanged by permuting the robots (it never
+  /// names a robot, and needs every robot active), so that the search may
+  /// take states modulo the robots' permutations (RobotSymmetry::robots)
+  /// and the analysis follow the robots through the permutations.
+  virtual bool robot_symmetric() const { return false; }
   /// Analyses the last search after its exploration, filling `found` as it
   /// goes (`found.phase` first).  Runs under the search's monitor: polls the
   /// installed StopSignal, and a limit reached throws LimitReached out of it.

@@ -23,6 +23,10 @@ public:
            "probability?";
   }
   bool path_question() const override { return false; }
+  // Collisions are label-free and fairness is checked robot by robot in
+  // the lift (is_good_component() with symmetric_fairness()), and the
+  // certificate is written lifted to labelled robots.
+  bool robot_symmetric() const override { return true; }
 
   // An end component of the partial graph is one of the whole game (its
   // actions' outcomes are all explored), so a good one found while

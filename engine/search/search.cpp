@@ -239,7 +239,7 @@ void SearchRun::make_search(const std::vector<int>& active, std::size_t budget) 
   prog.monitor = monitor_.get();
   explorer_.reset();
   generator_ = std::make_unique<SuccessorGenerator>(r_.model, *r_.algorithm, pa, r_.expansion);
-  explorer_ = std::make_unique<Explorer>(*generator_, r_.quotient, la, prog, r_.arithmetic);
+  explorer_ = std::make_unique<Explorer>(*generator_, r_.quotient, la, prog, r_.arithmetic, r_.symmetry);
   if (!r_.checkpoint.directory.empty()) {
     explorer_->set_checkpoint_hook([this](const Explorer& ex) { save_checkpoint(ex); });
   }

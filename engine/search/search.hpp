@@ -50,6 +50,10 @@ struct SearchRequest {
   ProposalOptions proposals;   ///< `active`: the robots of the all-robots search (empty: every robot)
   Quotient quotient = Quotient::similarity;
   ArithmeticPath arithmetic = ArithmeticPath::integer_first;
+  /// States modulo the robots' permutations too: only for a question whose
+  /// robot_symmetric() holds, every robot active (docs/explorer.md, "Robot
+  /// symmetry"); the caller decides (`ascat search --symmetry`).
+  RobotSymmetry symmetry = RobotSymmetry::none;
   /// all_robots for a question that needs fairness (the search of every robot).
   Strategy strategy = Strategy::all_robots;
   /// Per search; `max_states` also bounds the fewest-robots rounds; the time

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include "tests/support/exact_values.hpp"
 
@@ -152,6 +153,69 @@ TEST(CanonicalForm, DistinguishesNonSimilarConfigurations) {
   const Configuration s = {idle(pt(0, 0)), idle(pt(3, 0)), idle(pt(1, 2))};
   const Configuration t = {idle(pt(0, 0)), idle(pt(1, 2)), idle(pt(3, 0))};
   EXPECT_NE(canonical_form(s).configuration, canonical_form(t).configuration);
+}
+
+}  // namespace
+}  // namespace ascat
+
+namespace ascat {
+namespace {
+using test::q;
+using test::pt;
+
+Configuration permuted(const Configuration& c, const std::vector<std::size_t>& order) {
+  Configuration out;
+  for (std::size_t k : order) out.push_back(c[k]);
+  return out;
+}
+
+TEST(SymmetricCanonicalForm, InvariantUnderSimilaritiesAndPermutations) {
+  std::mt19937_64 gen(777);
+  std::uniform_int_distribution<long> small(-3, 3), den(1, 2), coin(0, 1), size(1, 5);
+  auto r = [&] { return q(small(gen), den(gen)); };
+  for (int trial = 0; trial < 300; ++trial) {
+    Configuration c;
+    const long n = size(gen);
+    for (long i = 0; i < n; ++i) {
+      const Point l(r(), r());
+      c.push_back({l, coin(gen) ? l : Point(r(), r())});
+      if (coin(gen) && i > 0) c.back() = c[static_cast<std::size_t>(i - 1)];  // equal robots
+    }
+    Similarity s;
+    do s.a = Point(r(), r()); while (s.a.is_zero());
+    s.b = Point(r(), r());
+    s.handedness = coin(gen) ? Handedness::mirrored : Handedness::direct;
+    std::vector<std::size_t> order(c.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::shuffle(order.begin(), order.end(), gen);
+    const Configuration other = permuted(image(c, s), order);
+    for (Quotient quo : {Quotient::similarity, Quotient::direct_similarity, Quotient::translation}) {
+      if (quo != Quotient::similarity && s.mirrored()) continue;
+      if (quo == Quotient::translation && !(s.a == Point(Rational(1), Rational(0)))) continue;
+      const SymmetricCanonical a = symmetric_canonical_form(c, quo), b = symmetric_canonical_form(other, quo);
+      EXPECT_EQ(a.configuration, b.configuration) << "trial " << trial << " " << to_string(quo);
+      // The map and the permutation give the representative back.
+      EXPECT_EQ(relabel(a.configuration, a.position), image(c, a.map)) << "trial " << trial;
+      EXPECT_EQ(relabel(b.configuration, b.position), image(other, b.map)) << "trial " << trial;
+      EXPECT_TRUE(a.configuration.front().l.is_zero());
+      // Idempotent, and never larger than the labelled canonical form.
+      EXPECT_EQ(symmetric_canonical_form(a.configuration, quo).configuration, a.configuration);
+    }
+  }
+}
+
+TEST(SymmetricCanonicalForm, IdentifiesRelabelledStatesThatTheLabelledFormSeparates) {
+  // Two robots, one idle at 0, one moving from 1 to 2, in both labellings.
+  const Configuration a{{pt(0, 0), pt(0, 0)}, {pt(1, 0), pt(2, 0)}};
+  const Configuration b{{pt(1, 0), pt(2, 0)}, {pt(0, 0), pt(0, 0)}};
+  EXPECT_NE(canonical_form(a).configuration, canonical_form(b).configuration);
+  const SymmetricCanonical sa = symmetric_canonical_form(a), sb = symmetric_canonical_form(b);
+  EXPECT_EQ(sa.configuration, sb.configuration);
+  // The moving robot is the anchor (its destination maps to -1 when its
+  // location goes to 0 and the other robot to 1, the smallest start).
+  EXPECT_EQ(sa.configuration, (Configuration{{pt(0, 0), pt(-1, 0)}, {pt(1, 0), pt(1, 0)}}));
+  EXPECT_EQ(sa.position, (std::vector<std::uint16_t>{1, 0}));
+  EXPECT_EQ(sb.position, (std::vector<std::uint16_t>{0, 1}));
 }
 
 }  // namespace

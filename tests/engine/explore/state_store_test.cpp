@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <string>
@@ -308,6 +309,93 @@ TEST(StateStore, InsertGrowthPredictsTheDoublings) {
   }
   EXPECT_EQ(predicted, happened);
   EXPECT_GT(happened, 10u);
+}
+
+}  // namespace
+}  // namespace ascat
+
+namespace ascat {
+namespace {
+
+// The permutation-aware encoders: the integer one must give the bytes and
+// the permutation of the GMP reference, at every magnitude it accepts, and
+// the same bytes for every relabelling of the robots.
+TEST(EncodeCanonical, SymmetricIntegerEncoderAgreesWithGmp) {
+  std::mt19937_64 rng(4242);
+  auto small = [&](int range) { return static_cast<std::int64_t>(rng() % (2 * range + 1)) - range; };
+  auto near = [&](int bits) {
+    const std::int64_t b = std::int64_t{1} << bits;
+    const std::int64_t v = b - 8 + static_cast<std::int64_t>(rng() % 16);
+    return rng() % 2 ? -v : v;
+  };
+  std::size_t within = 0, overflow = 0, moved = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t n = 1 + static_cast<std::size_t>(trial % 5);
+    const int bits = std::vector<int>{3, 8, 31, 40, 59, 60}[static_cast<std::size_t>(trial) % 6];
+    IntegerConfiguration ic;
+    ic.den = trial % 3 == 0 ? 1 : std::abs(near(std::min(bits, 30))) | 1;
+    ic.points.resize(2 * n);
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      if (i % 2 == 1 && rng() % 3 == 0) {
+        ic.points[i] = ic.points[i - 1];  // an idle robot
+      } else if (bits <= 8) {
+        ic.points[i] = {small(3), small(3)};  // many ties and equal robots
+      } else {
+        ic.points[i] = {near(bits) / 2 + small(5), small(2) * near(bits) / 4};
+      }
+    }
+    if (trial % 7 == 0 && n > 1) { ic.points[2] = ic.points[0]; ic.points[3] = ic.points[1]; }  // equal robots
+    if (trial % 23 == 0) {
+      for (GaussianInteger& p : ic.points) p = ic.points[0];
+    }
+    // A relabelling of the same state.
+    std::vector<std::size_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+    IntegerConfiguration other = ic;
+    for (std::size_t k = 0; k < n; ++k) {
+      other.points[2 * k] = ic.points[2 * order[k]];
+      other.points[2 * k + 1] = ic.points[2 * order[k] + 1];
+    }
+    const Configuration c = to_configuration(ic);
+    for (Quotient quo : {Quotient::similarity, Quotient::direct_similarity, Quotient::translation}) {
+      std::string reference, relabelled;
+      std::vector<std::uint16_t> position, other_position;
+      encode_canonical(c, quo, RobotSymmetry::robots, reference, position);
+      encode_canonical(to_configuration(other), quo, RobotSymmetry::robots, relabelled, other_position);
+      ASSERT_EQ(relabelled, reference) << "trial " << trial << " " << to_string(quo);
+      const SymmetricCanonical can = symmetric_canonical_form(c, quo);
+      ASSERT_EQ(decode_configuration(reference, n), can.configuration) << "trial " << trial;
+      ASSERT_EQ(position, can.position);
+      std::string integer;
+      std::vector<std::uint16_t> integer_position;
+      const IntegerEncoding r = encode_canonical(ic, quo, RobotSymmetry::robots, 128, integer, integer_position);
+      if (r == IntegerEncoding::overflow) {
+        ASSERT_TRUE(integer.empty());
+        ++overflow;
+        continue;
+      }
+      ASSERT_EQ(r, IntegerEncoding::within) << "trial " << trial;
+      ASSERT_EQ(integer, reference) << "trial " << trial << " " << to_string(quo);
+      ASSERT_EQ(integer_position, position) << "trial " << trial << " " << to_string(quo);
+      ++within;
+      for (std::size_t k = 0; k < n; ++k) moved += position[k] != k;
+    }
+    // Without symmetry both are the labelled encoders, with the identity.
+    std::string plain, plain_int;
+    std::vector<std::uint16_t> id1, id2;
+    encode_canonical(c, Quotient::similarity, RobotSymmetry::none, plain, id1);
+    std::string labelled;
+    encode_canonical(c, Quotient::similarity, labelled);
+    ASSERT_EQ(plain, labelled);
+    for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(id1[k], k);
+    if (encode_canonical(ic, Quotient::similarity, RobotSymmetry::none, 128, plain_int, id2) == IntegerEncoding::within) {
+      ASSERT_EQ(plain_int, labelled);
+    }
+  }
+  EXPECT_GT(within, 6000u);
+  EXPECT_GT(overflow, 10u);
+  EXPECT_GT(moved, 1000u);
 }
 
 }  // namespace
