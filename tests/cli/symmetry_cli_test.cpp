@@ -1,7 +1,8 @@
 // `ascat search --symmetry none|robots` on the must-show cases of
 // docs/explorer.md ("What the must-show cases give"; the 2M- and 20M-state
 // rows left out): the verdicts agree, the quotient by the robots'
-// permutations never has more states, and every certificate written from
+// permutations has no more states (unless the search stops at the
+// counterexample it finds), and every certificate written from
 // the quotient, lifted back to labelled robots, is VALID for `ascat verify`.
 // Where the symmetry is unsound (path questions, --active, exports) an
 // explicit --symmetry robots is refused.

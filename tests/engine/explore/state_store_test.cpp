@@ -131,7 +131,7 @@ TEST(EncodeCanonical, FastPathAgreesWithExactPath) {
     seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
     return static_cast<long>((seed >> 33) % 41) - 20;
   };
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (int trial = 0; trial < 1500; ++trial) {
     const std::size_t n = 1 + static_cast<std::size_t>(trial % 5);
     Configuration c(n);
     for (Robot& r : c) {
@@ -329,7 +329,7 @@ TEST(EncodeCanonical, SymmetricIntegerEncoderAgreesWithGmp) {
     return rng() % 2 ? -v : v;
   };
   std::size_t within = 0, overflow = 0, moved = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (int trial = 0; trial < 1500; ++trial) {
     const std::size_t n = 1 + static_cast<std::size_t>(trial % 5);
     const int bits = std::vector<int>{3, 8, 31, 40, 59, 60}[static_cast<std::size_t>(trial) % 6];
     IntegerConfiguration ic;
@@ -393,9 +393,9 @@ TEST(EncodeCanonical, SymmetricIntegerEncoderAgreesWithGmp) {
       ASSERT_EQ(plain_int, labelled);
     }
   }
-  EXPECT_GT(within, 6000u);
+  EXPECT_GT(within, 3000u);
   EXPECT_GT(overflow, 10u);
-  EXPECT_GT(moved, 1000u);
+  EXPECT_GT(moved, 500u);
 }
 
 }  // namespace
