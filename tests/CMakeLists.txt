@@ -70,6 +70,7 @@ ascat_test(engine/analysis/expected_cost_test.cpp)
 
 ascat_test(engine/explore/state_store_test.cpp)
 ascat_test(engine/explore/explorer_test.cpp)
+ascat_test(engine/explore/next_state_generator_test.cpp)
 ascat_test(engine/explore/integer_successors_test.cpp)
 
 ascat_test(engine/export/fair_product_test.cpp)
