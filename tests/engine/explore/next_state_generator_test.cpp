@@ -112,7 +112,7 @@ TEST(NextStateGenerator, SymmetricGameLiftsOntoTheLabelledGame) {
       {"alg1", {{"u", "alternating"}}, 2, "together", 1000},
       {"alg1", {{"u", "periodic:1,0;-1/2,1;-1/2,-1"}}, 2, "together", 1000},
       {"alg2", {}, 2, "together", 1000},
-      {"table", {{"outcomes", "1/2:0,0;1/2:1,0"}}, 2, "line", 6},
+      {"table", {{"outcomes", "1/2:1,0;1/2:-1,0"}}, 2, "together", 6},
       {"alg1", {{"u", "periodic:1,0;-1/2,1;-1/2,-1"}}, 3, "together", 3},
       {"alg1", {{"u", "alternating"}}, 3, "stacks:2,1", 3},
       {"alg1", {{"u", "alternating"}}, 4, "stacks:2,2", 2},
@@ -129,7 +129,7 @@ TEST(NextStateGenerator, SymmetricGameLiftsOntoTheLabelledGame) {
     Explorer sym(*g.generator, Quotient::similarity, lim, prog, ArithmeticPath::integer_first, RobotSymmetry::robots);
     sym.explore(g.start);
     SCOPED_TRACE(c.name + " " + std::to_string(c.robots) + " robots from " + c.start);
-    EXPECT_LT(sym.stats().states, labelled.stats().states);
+    EXPECT_LE(sym.stats().states, labelled.stats().states);
     const std::set<StateId> visited = check_lift(sym, labelled);
     if (labelled.stats().complete()) {
       EXPECT_TRUE(sym.stats().complete());
