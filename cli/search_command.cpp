@@ -321,6 +321,16 @@ SearchCommand make_command(const po::variables_map& vm, CheckpointOptions checkp
   c.resumed = checkpoint.resume != nullptr;
   r.checkpoint = std::move(checkpoint);
   r.checkpoint.options = stored_options(vm);
+  if (!vm.count("symmetry")) {
+    // The default symmetry depends on output options (the exports), which a
+    // resumed search may change: the checkpoint stores the one this search
+    // uses, in name order with the others.
+    const std::string line = "symmetry=" + to_string(r.symmetry) + "\n";
+    std::string& text = r.checkpoint.options;
+    std::size_t at = 0;
+    while (at < text.size() && text.compare(at, text.find('=', at) - at, "symmetry") < 0) at = text.find('\n', at) + 1;
+    text.insert(at, line);
+  }
   c.json = vm.count("json") > 0;
   c.max_depth_given = vm.count("max-depth") > 0;
   return c;

@@ -33,7 +33,10 @@ SweepClass parse_sweep_class(const std::string& s) {
 std::string sweep_search_command(const std::string& spec, const SweepSearch& s, const SweepBounds& bounds) {
   const std::string start = s.start == SweepStart::together ? "together" : "trap-start.json";
   return "ascat search --algorithm alg1 --u '" + spec + "' --robots " + std::to_string(s.robots) + " --start " + start +
-         " --proposals " + to_string(bounds.proposals) + " --max-states " + std::to_string(bounds.max_states);
+         " --proposals " + to_string(bounds.proposals) + " --max-states " + std::to_string(bounds.max_states) +
+         // The sweep's searches keep the robots labelled (SearchRequest's
+         // default), which `ascat search` does not by default.
+         " --symmetry none";
 }
 
 Configuration trap_start(const std::vector<Point>& points) {

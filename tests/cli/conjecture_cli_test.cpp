@@ -121,7 +121,7 @@ TEST(ConjectureCli, TheRecordsCommandsRepeatTheSearches) {
       const std::string from = s["start"] == "together" ? "together" : temp_path("trap-start.json");
       const RunResult g = run_ascat({"search", "--algorithm", "alg1", "--u", u, "--robots",
                                      std::to_string(s["robots"].get<int>()), "--start", from, "--proposals", "basic",
-                                     "--max-states", "20000", "--json", "--quiet"});
+                                     "--max-states", "20000", "--symmetry", "none", "--json", "--quiet"});
       ASSERT_EQ(g.status, 0) << g.err;
       const Json j = Json::parse(g.out);
       EXPECT_EQ(j["verdict"], s["verdict"]) << u << " " << s.dump();

@@ -205,7 +205,8 @@ TEST(ExportCli, ATruncatedExportSaysSoEverywhere) {
 TEST(ExportCli, AResumedSearchExportsWhatItFinishes) {
   const std::string d = fresh_dir("resume");
   const std::string ck = d + "/ck";
-  RunResult r = run_ascat(kAlt2 + " --checkpoint " + ck);
+  // The exports describe labelled robots: the search keeps them labelled.
+  RunResult r = run_ascat(kAlt2 + " --symmetry none --checkpoint " + ck);
   ASSERT_EQ(r.status, 0) << r.err;
   r = run_ascat("search --resume " + ck + " --quiet --json --export-drn " + d + "/g.drn --dot " + d +
                 "/g.dot --dot-all --dot-max 5");

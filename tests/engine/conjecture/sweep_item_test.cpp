@@ -86,7 +86,7 @@ TEST(SweepItem, ATrapSetDefeatsOneRobotMoreThanItsPoints) {
   EXPECT_EQ(start[0].l, start[1].l);
   EXPECT_EQ(sweep_search_command(r.spec, r.searches[2], b),
             "ascat search --algorithm alg1 --u 'periodic:1,0;0,1;1,1' --robots 5 --start trap-start.json "
-            "--proposals basic --max-states 20000");
+            "--proposals basic --max-states 20000 --symmetry none");
 }
 
 TEST(SweepItem, ACounterexampleWithoutAnyTrapSet) {
@@ -125,7 +125,7 @@ TEST(SweepItem, TheRecordHasNoTimesAndNamesItsCommands) {
   EXPECT_FALSE(a["trap_set"].contains("seconds"));
   EXPECT_EQ(a["searches"][0]["command"],
             "ascat search --algorithm alg1 --u 'alternating' --robots 2 --start together --proposals basic "
-            "--max-states 3000");
+            "--max-states 3000 --symmetry none");
   EXPECT_EQ(a["bounds"]["max_states"], 3000);
 }
 
