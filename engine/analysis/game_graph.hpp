@@ -66,6 +66,16 @@ struct GameGraph {
   std::vector<ActionValues> value_pairs;
   /// The distinct exact values the indexes above point to; values[0] = 0.
   std::vector<Rational> values{Rational(0)};
+  /// Robot symmetry (docs/explorer.md, "Robot symmetry"): the states are
+  /// classes modulo the robots' permutations too.  Then, per target
+  /// (parallel to `targets`), the index of a permutation in `permutations`:
+  /// the robot at position j of the action's successor sits at position
+  /// permutation[j] of the target state.  Both empty without symmetry.
+  bool robot_symmetry = false;
+  std::vector<std::uint32_t> target_permutation;
+  /// `robots` entries per permutation, back to back; permutation 0 is the
+  /// identity (when robot_symmetry).
+  std::vector<std::uint16_t> permutations;
   std::vector<bool> explored;                  ///< per state: its actions are listed
   std::vector<bool> collision;                 ///< per state: two robots share a location
 
@@ -93,6 +103,10 @@ struct GameGraph {
     while (i < value_pairs.size() && !(value_pairs[i] == v)) ++i;
     if (i == value_pairs.size()) value_pairs.push_back(v);
     action_values.push_back(static_cast<std::uint32_t>(i));
+  }
+  /// The permutation of target `t` (robot_symmetry only).
+  const std::uint16_t* permutation(std::uint64_t t) const {
+    return permutations.data() + static_cast<std::size_t>(target_permutation[t]) * robots;
   }
   /// Whether the probabilities, escape masses and coins are filled (the
   /// explorer fills them; graphs built by hand for qualitative tests may

@@ -13,8 +13,8 @@
 namespace ascat {
 
 Explorer::Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p, ArithmeticPath path,
-                   ParallelOptions par)
-    : generator_(g, q, l.max_coord_bits, path), limits_(l), progress_(p), parallel_(par) {
+                   RobotSymmetry symmetry, ParallelOptions par)
+    : generator_(g, q, l.max_coord_bits, path, symmetry), limits_(l), progress_(p), parallel_(par) {
   parallel_.threads = std::max<std::size_t>(parallel_.threads, 1);
 }
 
@@ -118,6 +118,33 @@ void Explorer::index_values() {
   for (std::size_t i = 0; i < graph_.value_pairs.size(); ++i) pair_ids_.emplace(graph_.value_pairs[i], static_cast<std::uint32_t>(i));
 }
 
+namespace {
+
+std::uint64_t pack_permutation(const std::uint16_t* p, std::size_t n) {
+  std::uint64_t code = 0;
+  for (std::size_t i = 0; i < n; ++i) code |= static_cast<std::uint64_t>(p[i]) << (4 * i);
+  return code;
+}
+
+}  // namespace
+
+std::uint32_t Explorer::permutation_id(const std::uint16_t* p) {
+  const auto it = permutation_ids_.find(pack_permutation(p, robots_));
+  if (it != permutation_ids_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(graph_.permutations.size() / robots_);
+  permutation_ids_.emplace(pack_permutation(p, robots_), id);
+  graph_.permutations.insert(graph_.permutations.end(), p, p + robots_);
+  return id;
+}
+
+void Explorer::index_permutations() {
+  permutation_ids_.clear();
+  for (std::size_t i = 0; robots_ > 0 && i < graph_.permutations.size() / robots_; ++i) {
+    permutation_ids_.emplace(pack_permutation(graph_.permutations.data() + i * robots_, robots_),
+                             static_cast<std::uint32_t>(i));
+  }
+}
+
 void Explorer::record(const ActionRecord& a) {
   // The graph's offsets are 32-bit: a state that would pass that many
   // actions or targets is rolled back and the search stops as at
@@ -130,6 +157,7 @@ void Explorer::record(const ActionRecord& a) {
   admit_growth(graph_.actions, 1);
   admit_growth(graph_.action_values, 1);
   admit_growth(graph_.target_begin, 1);
+  if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, a.count);
   ActionInfo info;
   info.robot = static_cast<std::uint16_t>(a.robot);
   info.compute = a.compute;
@@ -147,6 +175,7 @@ void Explorer::record(const ActionRecord& a) {
       graph_.target_probability.push_back(
           a.value_table != 0 ? value_cache_.get(a.value_table, a.probability_ids[i], [&] { return value_id(*a.probabilities[i]); })
                              : value_id(*a.probabilities[i]));
+      if (graph_.robot_symmetry) graph_.target_permutation.push_back(permutation_id(a.positions + i * robots_));
     } else {
       info.escape = true;
       if (!escape) escape = Rational(0);
@@ -182,6 +211,15 @@ void Explorer::start_from(const Configuration& start) {
   graph_ = GameGraph{};
   graph_.robots = robots_;
   index_values();
+  const bool symmetric = generator_.symmetry() == RobotSymmetry::robots;
+  if (symmetric && robots_ > kMaxSymmetricRobots) {
+    throw InputError("--symmetry robots supports at most " + std::to_string(kMaxSymmetricRobots) + " robots");
+  }
+  graph_.robot_symmetry = symmetric;
+  if (symmetric) {
+    for (std::size_t k = 0; k < robots_; ++k) graph_.permutations.push_back(static_cast<std::uint16_t>(k));
+  }
+  index_permutations();
   store_ = StateStore{};
   stats_ = ExplorationStats{};
   level_begin_.assign(1, 0);
@@ -194,12 +232,21 @@ void Explorer::start_from(const Configuration& start) {
   work_.exact_fallbacks = 0;
   pool_.reset();
   next_progress_ = next_reserve_ = 0;
-  const Canonical s0 = canonical_form(start, generator_.quotient());
-  start_map_ = s0.map;
   std::string enc;
-  encode_configuration(s0.configuration, enc);
+  if (symmetric) {
+    const SymmetricCanonical s0 = symmetric_canonical_form(start, generator_.quotient());
+    start_map_ = s0.map;
+    start_position_ = s0.position;
+    encode_configuration(s0.configuration, enc);
+  } else {
+    const Canonical s0 = canonical_form(start, generator_.quotient());
+    start_map_ = s0.map;
+    start_position_.resize(robots_);
+    for (std::size_t k = 0; k < robots_; ++k) start_position_[k] = static_cast<std::uint16_t>(k);
+    encode_configuration(s0.configuration, enc);
+  }
   store_.insert(enc);
-  graph_.collision.push_back(has_collision(s0.configuration));
+  graph_.collision.push_back(has_collision(start));
 }
 
 void Explorer::explore(const Configuration& start, const Goal& goal, const Probe& probe) {
@@ -257,7 +304,7 @@ Explorer::Mark Explorer::mark() const {
   return {store_.size(), graph_.actions.size(), graph_.targets.size(), graph_.values.size(), graph_.value_pairs.size(),
           stats_.transitions, stats_.dropped,
           stats_.truncated_actions, stats_.max_depth_reached, work_.integer_states, work_.exact_fallbacks,
-          store_full_};
+          graph_.permutations.size(), store_full_};
 }
 
 void Explorer::rollback(const Mark& m) {
@@ -271,6 +318,13 @@ void Explorer::rollback(const Mark& m) {
   graph_.action_values.resize(m.actions);
   for (std::size_t i = m.pairs; i < graph_.value_pairs.size(); ++i) pair_ids_.erase(graph_.value_pairs[i]);
   graph_.value_pairs.resize(m.pairs);
+  if (graph_.robot_symmetry) graph_.target_permutation.resize(m.targets);
+  // Permutations first met in the rolled-back state leave the table, as
+  // the values do.
+  if (graph_.permutations.size() > m.permutations) {
+    graph_.permutations.resize(m.permutations);
+    index_permutations();
+  }
   // Values first met in the rolled-back state leave the table too: a
   // resumed search meets them again in the same order, as an uninterrupted
   // one does.
@@ -437,11 +491,13 @@ void Explorer::commit_action(ParallelExpander::Worker& w, const BatchAction& a) 
   admit_growth(graph_.actions, 1);
   admit_growth(graph_.action_values, 1);
   admit_growth(graph_.target_begin, 1);
+  if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, a.count);
   for (std::uint64_t t = a.target_begin; t < a.target_begin + a.count; ++t) {
     StateId id = w.targets[t];
     if ((id & ParallelExpander::kProvisional) != 0) id = w.resolved[id & ~ParallelExpander::kProvisional];
     graph_.targets.push_back(id);
     graph_.target_probability.push_back(global_value(w, w.target_values[t]));
+    if (graph_.robot_symmetry) graph_.target_permutation.push_back(permutation_id(w.positions.data() + t * robots_));
   }
   graph_.actions.push_back(ActionInfo{a.robot, a.compute, a.escape});
   const std::uint32_t escape_id = a.escape ? global_value(w, a.escape_value) : 0;
@@ -621,6 +677,8 @@ void Explorer::save(CheckpointWriter& out) const {
     pairs.push_back(v.coins);
   }
   out.raw_vector(pairs);
+  out.raw_vector(graph_.target_permutation);
+  out.raw_vector(graph_.permutations);
   // The exact values as text (format_rational), one string each.
   out.u64(graph_.values.size());
   for (const Rational& v : graph_.values) out.str(format_rational(v));
@@ -671,6 +729,17 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   if (pairs.size() % 2 != 0) inconsistent("action values");
   graph_.value_pairs.clear();
   for (std::size_t i = 0; i < pairs.size(); i += 2) graph_.value_pairs.push_back({pairs[i], pairs[i + 1]});
+  graph_.target_permutation = in.raw_vector<std::uint32_t>(graph_.targets.size());
+  graph_.permutations = in.raw_vector<std::uint16_t>(std::numeric_limits<std::size_t>::max() / 4);
+  if (graph_.robot_symmetry != (graph_.target_permutation.size() == graph_.targets.size() && !graph_.permutations.empty()) ||
+      (!graph_.robot_symmetry && !graph_.target_permutation.empty()) || graph_.permutations.size() % robots_ != 0) {
+    inconsistent("permutations");
+  }
+  for (std::uint32_t p : graph_.target_permutation) {
+    if (p >= graph_.permutations.size() / robots_) inconsistent("permutations");
+  }
+  for (std::uint16_t v : graph_.permutations) if (v >= robots_) inconsistent("permutations");
+  index_permutations();
   const std::size_t values = in.u64();
   if (values == 0 || values > graph_.targets.size() + 2 * actions + 1) inconsistent("values");
   graph_.values.clear();

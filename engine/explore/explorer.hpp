@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <unordered_map>
 #include <optional>
 #include <string>
 
@@ -65,9 +66,20 @@ public:
   /// With `par.threads` > 1 the states are expanded in batches by that
   /// many threads; the store, the graph, the statistics (apart from seconds
   /// and memory) and everything derived from them are those of one thread.
+  /// `symmetry`: states modulo the robots' permutations too (at most
+  /// kMaxSymmetricRobots robots); the graph then records every target's
+  /// permutation (GameGraph::robot_symmetry).
   Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p = {},
-           ArithmeticPath path = ArithmeticPath::integer_first, ParallelOptions par = {});
+           ArithmeticPath path = ArithmeticPath::integer_first, RobotSymmetry symmetry = RobotSymmetry::none,
+           ParallelOptions par = {});
+  Explorer(const SuccessorGenerator& g, Quotient q, ExplorationLimits l, ProgressOptions p, ArithmeticPath path,
+           ParallelOptions par)
+      : Explorer(g, q, l, p, path, RobotSymmetry::none, par) {}
   ~Explorer();
+
+  /// The largest number of robots robot symmetry supports (a permutation
+  /// is packed in 64 bits for its table).
+  static constexpr std::size_t kMaxSymmetricRobots = 16;
 
   using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
   using Probe = std::function<bool(const GameGraph&)>;
@@ -124,6 +136,10 @@ public:
   Configuration state(StateId id) const { return decode_configuration(store_.encoding(id), robots_); }
   /// The map sending the start configuration onto state 0.
   const Similarity& start_map() const { return start_map_; }
+  /// With robot symmetry, start robot k is at position start_position()[k]
+  /// of state 0 (the identity without symmetry).
+  const std::vector<std::uint16_t>& start_position() const { return start_position_; }
+  RobotSymmetry symmetry() const { return generator_.symmetry(); }
 
   /// States whose successors the integer path computed, and successors
   /// that needed the exact fallback (for reports and tests).
@@ -133,7 +149,8 @@ public:
 private:
   /// What a state adds, to be rolled back when a limit stops its expansion.
   struct Mark {
-    std::size_t states, actions, targets, values, pairs, transitions, dropped, truncated, max_depth, integer_states, fallbacks;
+    std::size_t states, actions, targets, values, pairs, transitions, dropped, truncated, max_depth, integer_states, fallbacks,
+        permutations;
     bool store_full;
   };
   void start_from(const Configuration& start);
@@ -194,6 +211,11 @@ private:
   std::uint32_t pair_id(ActionValues v);
   /// Rebuilds value_ids_ and pair_ids_ from the graph (after a restore).
   void index_values();
+  /// The index of the permutation `p` (robots_ entries) in
+  /// graph_.permutations, appended when new.
+  std::uint32_t permutation_id(const std::uint16_t* p);
+  /// Rebuilds permutation_ids_ from graph_.permutations.
+  void index_permutations();
 
   NextStateGenerator generator_;
   ExplorationLimits limits_;
@@ -213,6 +235,8 @@ private:
   std::map<ActionValues, std::uint32_t> pair_ids_;  ///< graph_.value_pairs -> index
   ExplorationStats stats_;
   Similarity start_map_;
+  std::vector<std::uint16_t> start_position_;
+  std::unordered_map<std::uint64_t, std::uint32_t> permutation_ids_;  ///< packed permutation -> index
   // The breadth-first search between two states (what save() writes).
   /// The first state of each depth: ids are handed out breadth-first, so
   /// depths never decrease along the ids and this is all that needs to be

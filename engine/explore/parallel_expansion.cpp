@@ -124,6 +124,7 @@ void ParallelExpander::expand_one(Worker& wk, std::size_t w, StateId s) {
     for (std::size_t i = 0; i < a.count; ++i) {
       if (a.targets[i]) {
         wk.targets.push_back(*a.targets[i]);
+        if (a.positions != nullptr) wk.positions.insert(wk.positions.end(), a.positions + i * robots_, a.positions + (i + 1) * robots_);
         // Mapped by the integer path's ids when it has them: comparing
         // rationals in a map costs more than the rest of the successor.
         wk.target_values.push_back(a.value_table != 0 ? wk.integer_values.get(a.value_table, a.probability_ids[i], [&] {
@@ -170,6 +171,7 @@ std::optional<StopReason> ParallelExpander::expand(const StateStore& store, Stat
     wk->actions.clear();
     wk->targets.clear();
     wk->target_values.clear();
+    wk->positions.clear();
     wk->created = StateStore();
     wk->created_collision.clear();
     wk->resolved.clear();
@@ -210,6 +212,7 @@ void ParallelExpander::release() {
     wk->actions = {};
     wk->targets = {};
     wk->target_values = {};
+    wk->positions = {};
     wk->created = StateStore();
     wk->created_collision = {};
     wk->resolved = {};

@@ -98,6 +98,9 @@ public:
     std::vector<BatchAction> actions;
     std::vector<StateId> targets;              ///< real or provisional ids of the kept targets
     std::vector<std::uint32_t> target_values;  ///< local value ids
+    /// With robot symmetry: `robots` positions per kept target (as
+    /// ActionRecord::positions); empty without.
+    std::vector<std::uint16_t> positions;
     StateStore created;                        ///< encodings not stored at the batch's start
     std::vector<bool> created_collision;       ///< per created encoding
     std::vector<StateId> resolved;             ///< per created encoding: its real id (set by the explorer)

@@ -35,6 +35,7 @@ struct Setting {
   ArithmeticPath path = ArithmeticPath::integer_first;
   bool probe = false;
   std::vector<int> active;  ///< the robots that act (empty: all)
+  RobotSymmetry symmetry = RobotSymmetry::none;
   bool goal = false;  ///< stop when robots from different start locations meet (the new-multiplicity goal)
 };
 
@@ -84,7 +85,7 @@ Explorer::Goal meeting_goal(const Configuration& start) {
 }
 
 std::unique_ptr<Explorer> explore(const Game& game, const Setting& s, std::size_t threads) {
-  auto ex = std::make_unique<Explorer>(*game.gen, Quotient::similarity, game.lim, quiet(), s.path,
+  auto ex = std::make_unique<Explorer>(*game.gen, Quotient::similarity, game.lim, quiet(), s.path, s.symmetry,
                                        ParallelOptions{threads});
   ex->explore(game.start, s.goal ? meeting_goal(game.start) : nullptr, s.probe ? good_component_probe() : nullptr);
   return ex;
@@ -145,6 +146,15 @@ std::vector<Setting> settings() {
   exact.path = ArithmeticPath::exact_only;
   exact.max_states = 4000;
   v.push_back(exact);
+  // Robot symmetry: every target's permutation, blind and vision.
+  Setting symmetric = periodic3();
+  symmetric.symmetry = RobotSymmetry::robots;
+  symmetric.probe = true;
+  symmetric.max_states = 8000;
+  v.push_back(symmetric);
+  Setting symmetric_alternating = alternating;
+  symmetric_alternating.symmetry = RobotSymmetry::robots;
+  v.push_back(symmetric_alternating);
   // Vision algorithms, and dp09's scheduler suggestions.
   Setting alg2;
   alg2.algorithm = {"alg2", {}, 3};
@@ -156,6 +166,9 @@ std::vector<Setting> settings() {
   dp09.start = "stacks:2,3";
   dp09.max_states = 3000;
   v.push_back(dp09);
+  Setting symmetric_alg2 = alg2;
+  symmetric_alg2.symmetry = RobotSymmetry::robots;
+  v.push_back(symmetric_alg2);
   // A goal search (the goal reads configurations, on the exact path).
   Setting goal = dp09;
   goal.goal = true;
