@@ -145,19 +145,23 @@ void Explorer::index_permutations() {
   }
 }
 
-void Explorer::record(const ActionRecord& a) {
+void Explorer::admit_action(std::size_t targets) {
   // The graph's offsets are 32-bit: a state that would pass that many
   // actions or targets is rolled back and the search stops as at
   // --max-states (a stop like any limit's, never a wrapped offset).
-  if (graph_.targets.size() + a.count > kMaxGraphOffset || graph_.actions.size() + 1 >= kMaxGraphOffset) {
+  if (graph_.targets.size() + targets > kMaxGraphOffset || graph_.actions.size() + 1 >= kMaxGraphOffset) {
     throw LimitReached(StopReason::max_states);
   }
-  admit_growth(graph_.targets, a.count);
-  admit_growth(graph_.target_probability, a.count);
+  admit_growth(graph_.targets, targets);
+  admit_growth(graph_.target_probability, targets);
   admit_growth(graph_.actions, 1);
   admit_growth(graph_.action_values, 1);
   admit_growth(graph_.target_begin, 1);
-  if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, a.count);
+  if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, targets);
+}
+
+void Explorer::record(const ActionRecord& a) {
+  admit_action(a.count);
   ActionInfo info;
   info.robot = static_cast<std::uint16_t>(a.robot);
   info.compute = a.compute;
@@ -482,16 +486,7 @@ std::uint32_t Explorer::global_value(ParallelExpander::Worker& w, std::uint32_t 
 }
 
 void Explorer::commit_action(ParallelExpander::Worker& w, const BatchAction& a) {
-  // As record() does: 32-bit offsets, memory admitted before growing.
-  if (graph_.targets.size() + a.count > kMaxGraphOffset || graph_.actions.size() + 1 >= kMaxGraphOffset) {
-    throw LimitReached(StopReason::max_states);
-  }
-  admit_growth(graph_.targets, a.count);
-  admit_growth(graph_.target_probability, a.count);
-  admit_growth(graph_.actions, 1);
-  admit_growth(graph_.action_values, 1);
-  admit_growth(graph_.target_begin, 1);
-  if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, a.count);
+  admit_action(a.count);
   for (std::uint64_t t = a.target_begin; t < a.target_begin + a.count; ++t) {
     StateId id = w.targets[t];
     if ((id & ParallelExpander::kProvisional) != 0) id = w.resolved[id & ~ParallelExpander::kProvisional];

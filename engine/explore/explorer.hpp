@@ -203,6 +203,9 @@ private:
   void add_depth(StateId id);
   /// Memory the analysis of the graph will need (kept free by the monitor).
   std::size_t analysis_reserve() const;
+  /// Admits the memory of one more action with `targets` targets; throws
+  /// LimitReached (max_states) when the 32-bit offsets would overflow.
+  void admit_action(std::size_t targets);
   /// Appends one action with its targets to the graph and the statistics.
   void record(const ActionRecord& a);
   /// The index of `v` in graph_.values, appended when new.
