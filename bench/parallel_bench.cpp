@@ -8,6 +8,8 @@
 #include "engine/explore/explorer.hpp"
 #include "engine/io/start.hpp"
 
+#include "bench/bench_search.hpp"
+
 #include <benchmark/benchmark.h>
 
 namespace {
@@ -15,20 +17,12 @@ namespace {
 using namespace ascat;
 
 void explore_on_threads(benchmark::State& state, const AlgorithmSpec& spec) {
-  auto alg = make_algorithm(spec);
-  const Model model = alg->requirements().defaults;
-  SuccessorGenerator gen(model, *alg, ProposalOptions{}, Expansion{});
-  ExplorationLimits lim;
-  lim.max_states = static_cast<std::size_t>(state.range(0));
-  ProgressOptions prog;
-  prog.show = false;
-  Rng rng(1);
-  const Configuration start = make_start("together", spec.robots, model, rng);
+  const bench::BenchSearch b(spec, "together", spec.robots, static_cast<std::size_t>(state.range(0)));
   const auto threads = static_cast<std::size_t>(state.range(1));
   double successors = 0;
   for (auto _ : state) {
-    Explorer ex(gen, Quotient::similarity, lim, prog, ArithmeticPath::integer_first, ParallelOptions{threads});
-    ex.explore(start);
+    Explorer ex(*b.gen, Quotient::similarity, b.lim, b.prog, ArithmeticPath::integer_first, ParallelOptions{threads});
+    ex.explore(b.start);
     successors += static_cast<double>(ex.stats().transitions);
   }
   state.counters["successors/s"] = benchmark::Counter(successors, benchmark::Counter::kIsRate);

@@ -9,6 +9,8 @@
 #include "engine/explore/explorer.hpp"
 #include "engine/io/start.hpp"
 
+#include "bench/bench_search.hpp"
+
 #include <benchmark/benchmark.h>
 
 namespace {
@@ -16,19 +18,11 @@ namespace {
 using namespace ascat;
 
 void explore(benchmark::State& state, const std::string& u, const std::string& start_spec, RobotSymmetry sym) {
-  auto alg = make_algorithm({"alg1", {{"u", u}}, 3});
-  const Model model = alg->requirements().defaults;
-  SuccessorGenerator gen(model, *alg, ProposalOptions{}, Expansion{});
-  ExplorationLimits lim;
-  lim.max_states = static_cast<std::size_t>(state.range(0));
-  ProgressOptions prog;
-  prog.show = false;
-  Rng rng(1);
-  const Configuration start = make_start(start_spec, 3, model, rng);
+  const bench::BenchSearch b({"alg1", {{"u", u}}, 3}, start_spec, 3, static_cast<std::size_t>(state.range(0)));
   double successors = 0, states = 0, expanded = 0;
   for (auto _ : state) {
-    Explorer ex(gen, Quotient::similarity, lim, prog, ArithmeticPath::integer_first, sym);
-    ex.explore(start);
+    Explorer ex(*b.gen, Quotient::similarity, b.lim, b.prog, ArithmeticPath::integer_first, sym);
+    ex.explore(b.start);
     successors += static_cast<double>(ex.stats().transitions);
     states = static_cast<double>(ex.stats().states);
     expanded = static_cast<double>(ex.stats().expanded);

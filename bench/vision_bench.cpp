@@ -11,6 +11,8 @@
 #include "engine/explore/explorer.hpp"
 #include "engine/io/start.hpp"
 
+#include "bench/bench_search.hpp"
+
 #include <benchmark/benchmark.h>
 
 namespace {
@@ -19,19 +21,11 @@ using namespace ascat;
 
 void explore_vision(benchmark::State& state, const AlgorithmSpec& spec, const std::string& start_spec, int robots,
                     ArithmeticPath path) {
-  auto alg = make_algorithm(spec);
-  const Model model = alg->requirements().defaults;
-  SuccessorGenerator gen(model, *alg, ProposalOptions{}, Expansion{});
-  ExplorationLimits lim;
-  lim.max_states = static_cast<std::size_t>(state.range(0));
-  ProgressOptions prog;
-  prog.show = false;
-  Rng rng(1);
-  const Configuration start = make_start(start_spec, robots, model, rng);
+  const bench::BenchSearch b(spec, start_spec, robots, static_cast<std::size_t>(state.range(0)));
   double successors = 0, states = 0, integer = 0;
   for (auto _ : state) {
-    Explorer ex(gen, Quotient::similarity, lim, prog, path);
-    ex.explore(start);
+    Explorer ex(*b.gen, Quotient::similarity, b.lim, b.prog, path);
+    ex.explore(b.start);
     successors += static_cast<double>(ex.stats().transitions);
     states = static_cast<double>(ex.stats().states);
     integer = static_cast<double>(ex.integer_states()) / static_cast<double>(ex.stats().expanded);
