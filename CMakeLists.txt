@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# The libraries go into the Python module (a shared object) as well as into
+# the ascat binary, so every object is position-independent; without
+# semantic interposition the compiler still inlines and optimises calls
+# within a library as it does in a non-PIC build.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 # Before CGAL: CGAL's CMake files define BUILD_TESTING OFF when nobody has.
 include(CTest)

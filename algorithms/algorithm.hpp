@@ -27,6 +27,10 @@ struct AlgorithmSpec {
   std::string name;
   std::map<std::string, std::string> params;  ///< e.g. {"u", "alternating"}
   int robots = 0;                              ///< n, for algorithms that know it (cdpim10)
+  /// Seconds one answer (alternatives()) may take, for algorithms that call
+  /// out to a user's code (a Python rule); 0: no limit.  A run option, not
+  /// part of what rebuilds the algorithm: certificates do not hold it.
+  double call_timeout = 0;
 };
 
 /// What an algorithm needs from the model, and the model it is written for.
@@ -160,7 +164,7 @@ struct AlgorithmEntry {
 /// value it cannot parse passes through.  Cost: that of the factory.
 std::unique_ptr<Algorithm> make_algorithm(const AlgorithmEntry& entry, const AlgorithmSpec& spec);
 
-/// The same, for the catalogue entry named `spec.name`.  Throws InputError
+/// The same, for the entry find_algorithm(spec.name).  Throws InputError
 /// for an unknown name, listing the known ones.
 std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec);
 
@@ -177,5 +181,34 @@ void register_algorithm(AlgorithmEntry entry);
 /// the built-in ones in the order of algorithms/registry.cpp, then the
 /// registered ones in the order of registration.  Thread-safe.
 std::vector<AlgorithmEntry> algorithm_catalogue();
+
+/// Algorithms that live outside the catalogue, named `PREFIX:REST`: a rule
+/// in a Python file (`python:FILE:CLASS`), a plug-in library
+/// (`plugin:FILE`).  make_algorithm() asks the source of the prefix for the
+/// entry of such a name, so that the command line, a certificate and
+/// `ascat verify` spell them as they spell the built-in ones.
+struct AlgorithmSource {
+  std::string prefix;  ///< lower-case letters: "python"
+  std::string usage;   ///< how a name is spelt, for messages: "python:FILE:CLASS"
+  /// The entry named `prefix:rest` (AlgorithmEntry::name is that whole
+  /// name).  Throws InputError, naming the input, when `rest` names
+  /// nothing it can load.  May load files: sources cache what they load.
+  std::function<AlgorithmEntry(const std::string& rest)> resolve;
+};
+
+/// Adds `source`, replacing a source registered before with the same
+/// prefix (a program that embeds Python installs its own).  Throws
+/// std::invalid_argument for an empty or malformed prefix, a missing
+/// resolver, or the prefix of a catalogue name.  Thread-safe.
+void register_algorithm_source(AlgorithmSource source);
+
+/// The registered sources, in the order of their prefixes.  Thread-safe.
+std::vector<AlgorithmSource> algorithm_sources();
+
+/// The entry of the algorithm named `name`: from the catalogue, or from the
+/// source of its prefix.  Throws InputError for an unknown name (listing
+/// the catalogue's names and the sources' spellings) and passes on the
+/// source's.  Cost: a copy of the catalogue, plus the source's resolve().
+AlgorithmEntry find_algorithm(const std::string& name);
 
 }  // namespace ascat

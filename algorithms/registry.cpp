@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
@@ -61,12 +62,18 @@ void check_entry(const AlgorithmEntry& e, const std::vector<AlgorithmEntry>& cat
   }
 }
 
+/// A source's prefix: what comes before the first ':' of a name.
+bool valid_prefix(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); });
+}
+
 /// The catalogue and the lock that guards it.  The built-in entries pass
 /// the same checks as registered ones, so that a slip in a declaration
 /// fails on the first use of the catalogue, in every test.
 struct Catalogue {
   std::mutex lock;
   std::vector<AlgorithmEntry> entries;
+  std::map<std::string, AlgorithmSource> sources;  // by prefix
 
   Catalogue() {
     for (AlgorithmEntry& e : built_in()) {
@@ -96,16 +103,55 @@ std::vector<AlgorithmEntry> algorithm_catalogue() {
   return c.entries;
 }
 
-std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec) {
-  // The factory runs on a copy, outside the lock: it may take its time (a
-  // long --u) and may itself look at the catalogue.
+void register_algorithm_source(AlgorithmSource source) {
+  if (!valid_prefix(source.prefix)) throw std::invalid_argument("algorithm source with a malformed prefix '" + source.prefix + "'");
+  if (!source.resolve) throw std::invalid_argument("algorithm source '" + source.prefix + "' without a resolver");
+  Catalogue& c = catalogue();
+  const std::lock_guard<std::mutex> guard(c.lock);
+  // A catalogue name never holds ':', but a source must not shadow one that
+  // a future entry could spell like its prefix either.
+  for (const AlgorithmEntry& e : c.entries) {
+    if (e.name == source.prefix) throw std::invalid_argument("algorithm source '" + source.prefix + "' shadows an algorithm");
+  }
+  c.sources[source.prefix] = std::move(source);
+}
+
+std::vector<AlgorithmSource> algorithm_sources() {
+  Catalogue& c = catalogue();
+  const std::lock_guard<std::mutex> guard(c.lock);
+  std::vector<AlgorithmSource> out;
+  for (const auto& [prefix, s] : c.sources) out.push_back(s);
+  return out;
+}
+
+AlgorithmEntry find_algorithm(const std::string& name) {
+  // Lookups run on copies, outside the lock: a source may take its time (it
+  // loads a file) and may itself look at the catalogue.
   const std::vector<AlgorithmEntry> entries = algorithm_catalogue();
   for (const AlgorithmEntry& e : entries) {
-    if (e.name == spec.name) return make_algorithm(e, spec);
+    if (e.name == name) return e;
+  }
+  const std::vector<AlgorithmSource> sources = algorithm_sources();
+  const std::size_t colon = name.find(':');
+  if (colon != std::string::npos) {
+    for (const AlgorithmSource& s : sources) {
+      if (s.prefix == name.substr(0, colon)) {
+        AlgorithmEntry e = s.resolve(name.substr(colon + 1));
+        e.name = name;
+        return e;
+      }
+    }
   }
   std::string names;
   for (const AlgorithmEntry& e : entries) names += (names.empty() ? "" : ", ") + e.name;
-  throw InputError("unknown algorithm '" + excerpt(spec.name) + "' (known: " + names + ")");
+  for (const AlgorithmSource& s : sources) names += ", " + s.usage;
+  throw InputError("unknown algorithm '" + excerpt(name) + "' (known: " + names + ")");
+}
+
+std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec) {
+  // The factory runs on a copy, outside the lock: it may take its time (a
+  // long --u) and may itself look at the catalogue.
+  return make_algorithm(find_algorithm(spec.name), spec);
 }
 
 }  // namespace ascat

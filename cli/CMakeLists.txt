@@ -1,4 +1,6 @@
-add_executable(ascat main.cpp common_options.cpp game_options.cpp algorithms_command.cpp simulate_command.cpp
+# The subcommands are a library, so that the Python module runs them in its
+# own process; the ascat binary is main.cpp over it.
+add_library(ascat_cli common_options.cpp game_options.cpp algorithms_command.cpp simulate_command.cpp
   search_command.cpp
   verify_command.cpp
   reproduce_command.cpp job_runner.cpp
@@ -9,7 +11,9 @@ add_executable(ascat main.cpp common_options.cpp game_options.cpp algorithms_com
   render_command.cpp
   # COMMAND SOURCES
 )
-target_link_libraries(ascat PRIVATE ascat_engine Boost::program_options)
+target_link_libraries(ascat_cli PUBLIC ascat_engine Boost::program_options)
+add_executable(ascat main.cpp)
+target_link_libraries(ascat PRIVATE ascat_cli)
 # The conjecture sweep across machines (mpirun) is an optional feature: the
 # install script brings Boost.MPI and Open MPI, and -DASCAT_MPI=OFF builds
 # without them (the sweep then runs on one machine only).
@@ -17,5 +21,5 @@ if(ASCAT_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   find_package(Boost 1.71 REQUIRED COMPONENTS mpi serialization)
   set_source_files_properties(conjecture_mpi.cpp PROPERTIES COMPILE_DEFINITIONS ASCAT_WITH_MPI=1)
-  target_link_libraries(ascat PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
+  target_link_libraries(ascat_cli PUBLIC Boost::mpi Boost::serialization MPI::MPI_CXX)
 endif()

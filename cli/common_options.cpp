@@ -56,24 +56,42 @@ std::vector<ParameterOption> parameter_options(const std::vector<AlgorithmEntry>
   return options;
 }
 
-/// The parameters given in `vm`, among those the catalogue declares.
-/// Throws InputError for one that `algorithm` does not take; an unknown
-/// algorithm is left to make_algorithm(), which lists the known ones.
-std::map<std::string, std::string> given_parameters(const po::variables_map& vm, const std::string& algorithm) {
-  const std::vector<AlgorithmEntry> catalogue = algorithm_catalogue();
-  const auto chosen = std::find_if(catalogue.begin(), catalogue.end(),
-                                   [&](const AlgorithmEntry& e) { return e.name == algorithm; });
-  std::map<std::string, std::string> params;
-  for (const ParameterOption& o : parameter_options(catalogue)) {
-    if (!vm.count(o.name)) continue;
-    if (chosen != catalogue.end() && std::none_of(chosen->parameters.begin(), chosen->parameters.end(),
-                                                  [&](const Parameter& p) { return p.name == o.name; })) {
-      std::string takes;
-      for (const Parameter& p : chosen->parameters) takes += (takes.empty() ? "--" : ", --") + p.name;
-      throw InputError("--" + o.name + " is not a parameter of algorithm '" + algorithm + "' (it takes " +
-                       (takes.empty() ? "none" : takes) + "; see ascat algorithms)");
+/// The parameters given in `vm`: the options of the catalogue's parameters
+/// and the NAME=VALUE pairs of --param.  Throws InputError for one that the
+/// algorithm does not take, a --param without '=', or a parameter given
+/// twice; an unknown algorithm fails in find_algorithm(), which lists the
+/// known ones.
+std::map<std::string, std::string> given_parameters(const po::variables_map& vm, const AlgorithmEntry& chosen) {
+  // `as_option`: the parameter came as --NAME, and the message spells the
+  // parameters that way; otherwise as --param NAME=VALUE.
+  const auto check_taken = [&](const std::string& name, bool as_option) {
+    if (std::any_of(chosen.parameters.begin(), chosen.parameters.end(), [&](const Parameter& p) { return p.name == name; })) {
+      return;
     }
+    std::string takes;
+    for (const Parameter& p : chosen.parameters) takes += (takes.empty() ? "" : ", ") + (as_option ? "--" : "") + p.name;
+    throw InputError((as_option ? "--" + name : "--param " + excerpt(name) + "=...: '" + excerpt(name) + "'") +
+                     " is not a parameter of algorithm '" + excerpt(chosen.name, 80) + "' (it takes " +
+                     (takes.empty() ? "none" : takes) + "; see ascat algorithms)");
+  };
+  std::map<std::string, std::string> params;
+  for (const ParameterOption& o : parameter_options(algorithm_catalogue())) {
+    if (!vm.count(o.name)) continue;
+    check_taken(o.name, true);
     params[o.name] = vm[o.name].as<std::string>();
+  }
+  if (vm.count("param")) {
+    for (const std::string& pair : vm["param"].as<std::vector<std::string>>()) {
+      const std::size_t eq = pair.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw InputError("--param must be NAME=VALUE, not '" + excerpt(pair) + "'");
+      }
+      const std::string name = pair.substr(0, eq);
+      check_taken(name, false);
+      if (!params.emplace(name, pair.substr(eq + 1)).second) {
+        throw InputError("--param: parameter '" + excerpt(name) + "' is given twice");
+      }
+    }
   }
   return params;
 }
@@ -87,6 +105,11 @@ void add_algorithm_options(po::options_description& d) {
     d.add_options()(o.name.c_str(), po::value<std::string>(), o.help.c_str());
   }
   d.add_options()
+      ("param", po::value<std::vector<std::string>>()->composing(),
+       "NAME=VALUE: a parameter of the algorithm, the only way to give those of a Python rule or a plug-in "
+       "(repeatable)")
+      ("rule-timeout", po::value<double>()->default_value(60),
+       "seconds one answer of a Python rule may take (0: no limit); a slower one stops the run with exit status 2")
       ("robots", po::value<int>()->default_value(3), "number of robots")
       ("max-outcomes", po::value<std::size_t>()->default_value(32),
        "outcomes enumerated of an infinite distribution (the rest is residual mass)");
@@ -119,8 +142,10 @@ Setup resolve_setup(const po::variables_map& vm) {
                      std::to_string(s.robots));
   }
   spec.robots = s.robots;
-  spec.params = given_parameters(vm, spec.name);
-  s.algorithm = make_algorithm(spec);
+  spec.call_timeout = vm["rule-timeout"].as<double>();
+  const AlgorithmEntry entry = find_algorithm(spec.name);
+  spec.params = given_parameters(vm, entry);
+  s.algorithm = make_algorithm(entry, spec);
   s.model = s.algorithm->requirements().defaults;
   if (vm.count("dimension")) {
     const int dim = vm["dimension"].as<int>();
@@ -141,6 +166,13 @@ Setup resolve_setup(const po::variables_map& vm) {
   }
   check_model(*s.algorithm, s.model);
   s.expansion.max_outcomes = static_cast<std::size_t>(unsigned_option(vm, "max-outcomes", 1, kMaxOutcomes));
+  return s;
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
   return s;
 }
 

@@ -65,4 +65,8 @@ bool parse_command(const std::string& command, const po::options_description& d,
                    const po::positional_options_description& positional,
                    const std::vector<std::string>& args, po::variables_map& vm);
 
+/// A message as one line: an error is promised to be one line of stderr,
+/// and a path or a value quoted in it may hold a newline.
+std::string one_line(std::string s);
+
 }  // namespace ascat::cli

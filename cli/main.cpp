@@ -3,6 +3,7 @@
 // or an internal failure, 2 for bad input, 130 for a run stopped by Ctrl-C
 // (the shell's 128 + SIGINT; the command prints its partial report first).
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 
 #include "geometry/errors.hpp"
 #include "model/model_rules.hpp"
@@ -31,15 +32,6 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
   return c;
 }
 
-/// A message as one line: an error is promised to be one line of stderr,
-/// and a path or a value quoted in it may hold a newline.
-std::string one_line(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return s;
-}
-
 void usage(std::ostream& os) {
   os << "usage: ascat <command> [options]   (ascat <command> --help)\n\ncommands:\n";
   for (const auto& [name, c] : commands()) os << "  " << name << std::string(12 - name.size(), ' ') << c.second << "\n";
@@ -66,7 +58,7 @@ int main(int argc, char** argv) {
   try {
     return it->second.first(args);
   } catch (const ascat::InputError& e) {
-    std::cerr << "ascat " << name << ": error: " << one_line(e.what()) << "\n";
+    std::cerr << "ascat " << name << ": error: " << ascat::cli::one_line(e.what()) << "\n";
     return 2;
   } catch (const ascat::Interrupted&) {
     // A computation that cannot print a partial report (one that polls the
@@ -74,7 +66,7 @@ int main(int argc, char** argv) {
     std::cerr << "ascat " << name << ": interrupted\n";
     return ascat::cli::kExitInterrupted;
   } catch (const std::exception& e) {
-    std::cerr << "ascat " << name << ": internal error: " << one_line(e.what()) << "\n";
+    std::cerr << "ascat " << name << ": internal error: " << ascat::cli::one_line(e.what()) << "\n";
     return 1;
   }
 }

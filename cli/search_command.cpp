@@ -373,6 +373,7 @@ void print_json(const SearchCommand& c, const SearchOutcome& o, const ExportRepo
   j["truncated_computes"] = st.truncated_actions;
   j["stop"] = to_string(o.stop);
   if (!o.stopped_in.empty()) j["stopped_in"] = o.stopped_in;
+  if (o.stop == StopReason::algorithm_failed) j["error"] = st.failure;
   r.question->report_json(qr, ReportPlace::analysis, j);
   j["end_components"] = o.findings.end_components;
   j["good_end_components"] = o.findings.good_end_components;
@@ -532,6 +533,12 @@ int run_search(const std::vector<std::string>& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_command).count();
   if (c.json) print_json(c, o, exports, seconds);
   else print_text(c, o, exports, seconds);
+  // A failed algorithm is bad input (the user's rule), reported after the
+  // partial report as every error is: one line on stderr, exit status 2.
+  if (o.stop == StopReason::algorithm_failed) {
+    std::cerr << "ascat search: error: " << one_line(o.stats.failure) << "\n";
+    return 2;
+  }
   // Ctrl-C still prints the partial report, then exits as the shell expects
   // of an interrupted command.
   return o.stop == StopReason::interrupted ? kExitInterrupted : 0;

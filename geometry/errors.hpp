@@ -17,6 +17,17 @@ public:
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// An algorithm that cannot answer for a view: a user's rule (a Python
+/// file, a plug-in) raised, returned a malformed distribution or took too
+/// long.  The message names the algorithm, the view and the cause.  A
+/// search stops on it as on a limit (a partial, labelled report, no
+/// certificate) and the command exits with status 2; everywhere else it is
+/// the InputError it derives from.
+class AlgorithmFailure : public InputError {
+public:
+  explicit AlgorithmFailure(const std::string& what) : InputError(what) {}
+};
+
 /// Thrown by a long computation that polls an interrupt flag (Ctrl-C) and
 /// found it set.  Not a failure: the command reports "interrupted" and
 /// exits with status 130.

@@ -1,3 +1,11 @@
+# Test files compile with options of their own, after the build type's: their
+# time goes into the libraries and the ascat binary, which keep the build
+# type's flags, while optimising and fully describing their gtest, json and
+# regex expansions took most of a clean CI build (a CLI test file: 26 s at
+# -O2 -g, 14 s at -O1 -g1; 33 s at -O1 under the sanitizers, 20 s at -O0).
+set(ASCAT_TEST_COMPILE_OPTIONS "-O1;-g1" CACHE STRING
+    "compile options of the test files, appended to the build type's")
+
 # One line registers a test file; the test binary is named after the file.
 function(ascat_test path)
   get_filename_component(name ${path} NAME_WE)
@@ -6,6 +14,7 @@ function(ascat_test path)
   set(target "${prefix}_${name}")
   add_executable(${target} ${path})
   target_link_libraries(${target} PRIVATE ascat_engine Boost::graph GTest::gtest_main)
+  target_compile_options(${target} PRIVATE ${ASCAT_TEST_COMPILE_OPTIONS})
   target_compile_definitions(${target} PRIVATE
     ASCAT_BINARY="$<TARGET_FILE:ascat>" ASCAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ASCAT_MPI_BUILT=$<BOOL:${ASCAT_MPI}>)

@@ -374,6 +374,12 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
   } catch (const LimitReached& e) {
     rollback(before);
     return e.reason();
+  } catch (const AlgorithmFailure& e) {
+    // A user's rule that cannot answer stops the search at this state, as a
+    // limit would: what was explored before it stays a labelled result.
+    rollback(before);
+    stats_.failure = e.what();
+    return StopReason::algorithm_failed;
   } catch (const std::bad_alloc&) {
     // An allocation that no prediction caught: the memory limit all the
     // same, with the state rolled back (which frees its scratch).
@@ -399,13 +405,20 @@ std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& 
   if (limits_.max_depth < level_begin_.size()) last = std::min(last, level_begin_[limits_.max_depth]);
   // A small frontier (the first levels, a thin search) is not worth waking
   // the threads for.
-  if (last - cursor_ < 8 * parallel_.threads) return expand_next(goal);
+  if (last - cursor_ < 8 * parallel_.threads || cursor_ < sequential_until_) return expand_next(goal);
   if (!pool_) pool_ = std::make_unique<ParallelExpander>(generator_, robots_, parallel_.threads);
   try {
     if (auto stop = pool_->expand(store_, cursor_, last, *monitor_, goal ? &goal : nullptr)) return stop;
   } catch (const std::bad_alloc&) {
     // A worker's buffers are its own; nothing of the graph was touched.
     return StopReason::memory_limit;
+  } catch (const AlgorithmFailure&) {
+    // The algorithm failed on some state of the batch.  One thread then
+    // expands the batch, so that the search stops at the first such state
+    // in id order, with the graph of a one-thread search, and without
+    // asking a slow rule again for every state before it.
+    sequential_until_ = last;
+    return expand_next(goal);
   }
   prefetch_end_ = last;
   while (cursor_ < last) {
@@ -685,7 +698,7 @@ void Explorer::restore(CheckpointReader& in, const Configuration& start) {
   if (in.u64() != robots_) inconsistent("another number of robots");
   finished_ = in.u64() != 0;
   const std::uint64_t stop = in.u64();
-  if (stop > static_cast<std::uint64_t>(StopReason::goal)) inconsistent("stop reason");
+  if (stop > static_cast<std::uint64_t>(StopReason::algorithm_failed)) inconsistent("stop reason");
   cursor_ = static_cast<StateId>(in.u64());
   store_full_ = in.u64() != 0;
   next_probe_ = in.u64();

@@ -57,6 +57,7 @@ struct ExplorationStats {
   std::size_t peak_rss_bytes = 0;    ///< of the process when the search ended (before any analysis)
   std::size_t store_bytes = 0;
   StopReason stop = StopReason::complete;
+  std::string failure;               ///< the algorithm's message, when stop == algorithm_failed
   std::size_t unexplored() const { return (states - expanded) + dropped; }
   bool complete() const { return unexplored() == 0 && truncated_actions == 0; }
 };
@@ -227,6 +228,7 @@ private:
   std::unique_ptr<ParallelExpander> pool_;  ///< built on the first batch
   StateId next_progress_ = 0, next_reserve_ = 0;  ///< cursor of the next progress line, reserve update
   StateId prefetch_end_ = 0;                      ///< the end of the batch being committed
+  StateId sequential_until_ = 0;                  ///< states below this are expanded on one thread (a failed batch)
   static constexpr StateId kPrefetchAhead = 6;
   std::size_t robots_ = 0;
   Workspace work_;  ///< the one worker's scratch

@@ -25,6 +25,7 @@ std::string to_string(StopReason r) {
     case StopReason::memory_limit: return "memory-limit";
     case StopReason::interrupted: return "interrupted";
     case StopReason::goal: return "answered";
+    case StopReason::algorithm_failed: return "algorithm-failed";
   }
   return "?";
 }

@@ -22,7 +22,9 @@
 namespace ascat {
 
 /// Why a search stopped.  `goal`: the question was answered.
-enum class StopReason { complete, max_states, max_depth, time_limit, memory_limit, interrupted, goal };
+/// `algorithm_failed`: the algorithm could not answer for a view
+/// (AlgorithmFailure; the explorer keeps the message).
+enum class StopReason { complete, max_states, max_depth, time_limit, memory_limit, interrupted, goal, algorithm_failed };
 std::string to_string(StopReason r);
 
 /// Thrown by Monitor::check() and Monitor::admit(): `reason()` is

@@ -108,11 +108,12 @@ AnalysisOutcome run_analysis(const AnalysisRequest& r) {
   out.complete = out.stats.complete();
   out.stop = out.stats.stop;
   const bool limited = out.stop == StopReason::time_limit || out.stop == StopReason::interrupted ||
-                       out.stop == StopReason::memory_limit;
+                       out.stop == StopReason::memory_limit || out.stop == StopReason::algorithm_failed;
   if (limited) out.stopped_in = "search";
-  // After a deadline or Ctrl-C nothing more runs; after the memory limit
-  // the analyses run in the room the explorer kept free.
-  if (out.stop != StopReason::time_limit && out.stop != StopReason::interrupted) {
+  // After a deadline, Ctrl-C or a failed algorithm nothing more runs; after
+  // the memory limit the analyses run in the room the explorer kept free.
+  if (out.stop != StopReason::time_limit && out.stop != StopReason::interrupted &&
+      out.stop != StopReason::algorithm_failed) {
     const StopScope scope(&monitor);
     std::string phase = "analysis";
     try {

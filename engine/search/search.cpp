@@ -110,7 +110,15 @@ StrategyPosition load_position(CheckpointReader& in, int robots) {
 }
 
 bool stopped_by_limit(StopReason s) {
-  return s == StopReason::time_limit || s == StopReason::interrupted || s == StopReason::memory_limit;
+  return s == StopReason::time_limit || s == StopReason::interrupted || s == StopReason::memory_limit ||
+         s == StopReason::algorithm_failed;
+}
+
+/// Whether nothing may run after a search stopped by `s`: the analysis
+/// after a deadline or Ctrl-C would run past what was asked, and after a
+/// failed algorithm the command only reports what was explored.
+bool stops_everything(std::optional<StopReason> s) {
+  return s == StopReason::time_limit || s == StopReason::interrupted || s == StopReason::algorithm_failed;
 }
 
 /// One run of a request: the strategy's searches, then the analysis.
@@ -336,7 +344,7 @@ SearchOutcome SearchRun::analyse() {
   out.strategy.states_all_searches = pos_.states_finished + (limit_stop_ ? out.stats.states : 0);
   std::optional<StopReason> stop = limit_stop_;
   if (limit_stop_) out.stopped_in = "search";
-  if (limit_stop_ != StopReason::time_limit && limit_stop_ != StopReason::interrupted) {
+  if (!stops_everything(limit_stop_)) {
     const StopScope scope(monitor_.get());
     try {
       r_.question->analyse(AnalysisInput{ex, r_.start, r_.model, *r_.algorithm, goal_, r_.threads}, out.findings);
