@@ -26,6 +26,16 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options graph)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# Python: Debian's interpreter and headers (python3-dev, pybind11-dev), for
+# the ascat module and the rules written in Python.  A python3 earlier on
+# the PATH (pyenv, a virtualenv) is not the one whose packages the install
+# script brings (pytest), so Debian's is chosen unless one is named.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # Reliability builds, each in its own build directory (Makefile targets
 # `test-sanitize` and `fuzz`; docs/reliability.md "Fuzzing and sanitizers").
@@ -62,7 +72,15 @@ add_subdirectory(model)
 add_subdirectory(algorithms)
 add_subdirectory(schedulers)
 add_subdirectory(engine)
+add_subdirectory(python)
 add_subdirectory(cli)
+# A sanitized extension module cannot be loaded by Debian's uninstrumented
+# interpreter (the sanitizers' runtime must come first in the process), so
+# the module is left out of those builds; rules written in Python are still
+# checked there, through the interpreter the ascat binary embeds.
+if(NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
+  add_subdirectory(bindings)
+endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -39,14 +39,16 @@ test: build
 # The whole ctest suite, every target built with ASan + UBSan (g++), but
 # for the two tests that hold the process to a resident size or an address
 # space: ASan's shadow memory and quarantine make both meaningless (its
-# shadow alone reserves terabytes of address space), so they run in the
-# normal build only, and this target says so.
-SANITIZE_EXCLUDED := LimitsCli\.ASmallMemoryLimitHolds|LimitsCli\.AnAllocationFailureIsTheMemoryLimit
+# shadow alone reserves terabytes of address space), and the one that runs
+# the whole of Table 1 (`ascat reproduce --quick`): six minutes of CPU under
+# the sanitizers for searches that the search and CLI tests already run
+# under them.  They run in the normal build only, and this target says so.
+SANITIZE_EXCLUDED := LimitsCli\.ASmallMemoryLimitHolds|LimitsCli\.AnAllocationFailureIsTheMemoryLimit|Reproduce\.QuickAgreesWithThePaperCellByCell
 test-sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) $(CHECKED_FLAGS) -DBUILD_TESTING=ON -DASCAT_SANITIZE=ON \
 	  -DASCAT_TEST_COMPILE_OPTIONS="-O0;-g1" >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j$(JOBS)
-	@echo "test-sanitize: not run under ASan (memory limits): $(SANITIZE_EXCLUDED)"
+	@echo "test-sanitize: not run under ASan (memory limits; the whole Table 1): $(SANITIZE_EXCLUDED)"
 	@cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure --no-tests=error -j$(JOBS) \
 	  -E '$(SANITIZE_EXCLUDED)'
 

@@ -67,6 +67,7 @@ std::unique_ptr<Algorithm> make_algorithm(const AlgorithmEntry& entry, const Alg
   // The factory gets every declared parameter, given or defaulted, so that
   // a default is written once, in the declaration.
   AlgorithmSpec checked{entry.name, {}, spec.robots};
+  checked.call_timeout = spec.call_timeout;
   for (const Parameter& p : entry.parameters) {
     const auto given = spec.params.find(p.name);
     if (given == spec.params.end() && !p.default_value) {

@@ -11,9 +11,10 @@ add_library(ascat_cli common_options.cpp game_options.cpp algorithms_command.cpp
   render_command.cpp
   # COMMAND SOURCES
 )
-target_link_libraries(ascat_cli PUBLIC ascat_engine Boost::program_options)
+target_link_libraries(ascat_cli PUBLIC ascat_engine ascat_python Boost::program_options)
 add_executable(ascat main.cpp)
-target_link_libraries(ascat PRIVATE ascat_cli)
+# The binary embeds the interpreter for `--algorithm python:FILE:CLASS`.
+target_link_libraries(ascat PRIVATE ascat_cli pybind11::embed)
 # The conjecture sweep across machines (mpirun) is an optional feature: the
 # install script brings Boost.MPI and Open MPI, and -DASCAT_MPI=OFF builds
 # without them (the sweep then runs on one machine only).

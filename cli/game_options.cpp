@@ -108,7 +108,18 @@ ExplorationLimits exploration_limits(const po::variables_map& vm) {
 }
 
 void check_exact(const Setup& s) {
-  if (!s.algorithm->alternatives(View{s.model.dimension, true, std::vector<Point>{Point{}}}, s.expansion).front().exact) {
+  // A view the model can give: every robot on one point.
+  View v{s.model.dimension, std::nullopt, std::nullopt};
+  if (s.model.weak_local()) v.others_here = true;
+  if (s.model.sees()) v.occupied = std::vector<Point>{Point{}};
+  bool exact = true;
+  try {
+    exact = s.algorithm->alternatives(v, s.expansion).front().exact;
+  } catch (const AlgorithmFailure&) {
+    // A user's rule that cannot answer here fails again where the search
+    // meets this view, which then reports what it explored before.
+  }
+  if (!exact) {
     throw InputError("algorithm '" + s.algorithm->spec().name + "' with these parameters is not exact (simulation only)");
   }
 }

@@ -7,6 +7,7 @@
 
 #include "geometry/errors.hpp"
 #include "model/model_rules.hpp"
+#include "python/python_rule.hpp"
 
 #include <iostream>
 #include <map>
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);
+  // Rules written in Python run in an interpreter of this process, started
+  // on the first `python:` name.
+  ascat::python::register_python_source(ascat::python::Interpreter::embedded);
   try {
     return it->second.first(args);
   } catch (const ascat::InputError& e) {

@@ -78,7 +78,7 @@ bool run_option(const std::string& name) {
   return name == "json" || name == "quiet" || name == "witness" || name == "checkpoint" ||
          name == "checkpoint-every" || name == "resume" || name == "config" || name == "help" || name == "dot" ||
          name == "dot-all" || name == "dot-max" || name == "dot-configurations" || name == "export-prism" ||
-         name == "export-drn" || name == "threads";
+         name == "export-drn" || name == "threads" || name == "rule-timeout";
 }
 
 /// The output options a resumed search may be given (besides the limits
@@ -120,9 +120,12 @@ std::string stored_options(const po::variables_map& vm) {
   std::string text;
   for (const auto& [name, value] : vm) {
     if (run_option(name) || value.defaulted() || value.empty()) continue;
-    const std::string v = option_text(value);
-    if (v.find('\n') != std::string::npos) throw InputError("--" + name + ": a value with a line break cannot be checkpointed");
-    text += name + "=" + v + "\n";
+    // A repeated option (--param) is stored as one line per value.
+    const auto* many = boost::any_cast<std::vector<std::string>>(&value.value());
+    for (const std::string& v : many != nullptr ? *many : std::vector<std::string>{option_text(value)}) {
+      if (v.find('\n') != std::string::npos) throw InputError("--" + name + ": a value with a line break cannot be checkpointed");
+      text += name + "=" + v + "\n";
+    }
   }
   return text;
 }
@@ -134,11 +137,12 @@ std::shared_ptr<CheckpointReader> resume_options(const po::options_description& 
   const std::string dir = vm["resume"].as<std::string>();
   for (const auto& [name, value] : vm) {
     if (value.defaulted() || name == "resume" || limit_option(name) || output_option(name) ||
-        name == "checkpoint-every" || name == "threads") {
+        name == "checkpoint-every" || name == "threads" || name == "rule-timeout") {
       continue;
     }
     throw InputError("--resume continues a search with the options stored in its checkpoint; --" + name +
-                     " cannot be given with it (only --time-limit, --memory-limit, --checkpoint-every, --threads, --witness, "
+                     " cannot be given with it (only --time-limit, --memory-limit, --checkpoint-every, --threads, "
+                     "--rule-timeout, --witness, "
                      "--dot, --dot-all, --dot-max, --dot-configurations, --export-prism, --export-drn, --json and "
                      "--quiet)");
   }

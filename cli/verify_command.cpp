@@ -73,7 +73,8 @@ int run_verify(const std::vector<std::string>& args) {
   po::options_description d("ascat verify");
   d.add_options()
       ("file", po::value<std::string>(), "the certificate (JSON, format ascat-witness/1); also the first operand")
-      ("verbose,v", "after VALID, print informational notes (sizes, loop scale factor)");
+      ("verbose,v", "after VALID, print informational notes (sizes, loop scale factor)")
+      ("json", "print one JSON object (file, valid, reason or notes) instead of the verdict");
   po::positional_options_description pos;
   pos.add("file", 1);
   po::variables_map vm;
@@ -108,6 +109,15 @@ int run_verify(const std::vector<std::string>& args) {
     // check took to stop.  (The library freed its own partial work.)
     if (!g_verify_reported.exchange(true)) std::cerr << kInterrupted << std::flush;
     std::_Exit(130);
+  }
+  if (vm.count("json")) {
+    Json j;
+    j["file"] = path;
+    j["valid"] = r.valid;
+    if (!r.valid) j["reason"] = r.reason;
+    else j["notes"] = r.notes;
+    std::cout << j.dump() << "\n";
+    return r.valid ? 0 : 1;
   }
   if (!r.valid) {
     std::cout << "INVALID: " << r.reason << "\n";

@@ -22,6 +22,7 @@ packages=(
   nlohmann-json3-dev
   libboost-mpi-dev libopenmpi-dev openmpi-bin
   graphviz gnuplot-nox
+  python3 python3-dev pybind11-dev python3-pytest
 )
 optional=(chromium)
 for group in "$@"; do

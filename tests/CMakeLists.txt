@@ -112,11 +112,15 @@ ascat_test(engine/render/view_box_test.cpp)
 ascat_test(engine/render/html_player_test.cpp)
 ascat_test(engine/render/svg_figure_test.cpp)
 
+ascat_test(python/python_rule_test.cpp)
+target_link_libraries(python_python_rule_test PRIVATE ascat_python pybind11::embed)
+
 ascat_test(cli/verify_cli_test.cpp)
 ascat_test(cli/limits_cli_test.cpp)
 ascat_test(cli/cli_test.cpp)
 ascat_test(cli/search_cli_test.cpp)
 ascat_test(cli/symmetry_cli_test.cpp)
+ascat_test(cli/python_cli_test.cpp)
 ascat_test(cli/bad_input_test.cpp)
 ascat_test(cli/golden_test.cpp)
 ascat_test(cli/simulate_json_cli_test.cpp)
@@ -131,3 +135,13 @@ ascat_test(cli/render_browser_test.cpp)
 
 # Where the browser test leaves its screenshot of the player page.
 target_compile_definitions(cli_render_browser_test PRIVATE ASCAT_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/tests/artifacts")
+
+# The Python module and the examples of examples/python, through pytest
+# (Debian's python3-pytest), with the module of this build tree (which the
+# sanitized builds do not have: CMakeLists.txt).
+if(TARGET _ascat)
+  add_test(NAME python.examples
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/examples/python)
+  set_tests_properties(python.examples PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ASCAT_BINARY=$<TARGET_FILE:ascat>")
+endif()

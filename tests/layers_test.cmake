@@ -8,7 +8,8 @@ endif()
 
 # Each layer, and the layers its files may include (always itself).
 set(layers geometry model algorithms schedulers
-           engine/io engine/simulate engine/analysis engine/explore engine/export engine/certificate engine/search engine/reproduce engine/conjecture engine/plot engine/render cli)
+           engine/io engine/simulate engine/analysis engine/explore engine/export engine/certificate engine/search engine/reproduce engine/conjecture engine/plot engine/render
+           python cli bindings)
 set(below_geometry)
 set(below_model geometry)
 set(below_algorithms geometry model)
@@ -25,8 +26,10 @@ set(below_engine/reproduce ${base} engine/io)
 set(below_engine/conjecture ${base} engine/io engine/analysis engine/explore engine/certificate engine/search)
 set(below_engine/plot ${base} engine/io engine/reproduce)
 set(below_engine/render ${base} engine/io engine/analysis engine/explore engine/certificate)
+set(below_python geometry model algorithms)
 set(below_cli ${base} engine/io engine/simulate engine/analysis engine/explore engine/export engine/certificate engine/search
-              engine/reproduce engine/conjecture engine/plot engine/render)
+              engine/reproduce engine/conjecture engine/plot engine/render python)
+set(below_bindings ${below_cli} cli)
 
 # The layer of a path relative to ROOT: its first directory, or its first
 # two under engine/; empty when it is in no layer.
