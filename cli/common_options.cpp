@@ -69,7 +69,7 @@ std::map<std::string, std::string> given_parameters(const po::variables_map& vm,
       return;
     }
     std::string takes;
-    for (const Parameter& p : chosen.parameters) takes += (takes.empty() ? "" : ", ") + (as_option ? "--" : "") + p.name;
+    for (const Parameter& p : chosen.parameters) takes += std::string(takes.empty() ? "" : ", ") + (as_option ? "--" : "") + p.name;
     throw InputError((as_option ? "--" + name : "--param " + excerpt(name) + "=...: '" + excerpt(name) + "'") +
                      " is not a parameter of algorithm '" + excerpt(chosen.name, 80) + "' (it takes " +
                      (takes.empty() ? "none" : takes) + "; see ascat algorithms)");
