@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(ascat LANGUAGES CXX)
+project(ascat VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -55,6 +55,8 @@ if(ASCAT_SANITIZE OR ASCAT_FUZZ)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ascat_plugin_host)
+include(GNUInstallDirs)
 
 # The layers, each depending on those above it (docs/architecture.md).
 add_subdirectory(geometry)
@@ -66,6 +68,9 @@ add_subdirectory(cli)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The example plug-in, built against the tree as against an install; the
+  # tests load it.
+  add_subdirectory(examples/plugin)
   add_subdirectory(tests)
 endif()
 find_package(benchmark QUIET)
@@ -73,3 +78,4 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND AND NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
   add_subdirectory(bench)
 endif()
+

@@ -177,6 +177,11 @@ std::unique_ptr<Algorithm> make_algorithm(const AlgorithmSpec& spec);
 /// values, or a default outside its parameter's choices.  Thread-safe.
 void register_algorithm(AlgorithmEntry entry);
 
+/// The checks of register_algorithm() but the uniqueness of the name, for
+/// an entry that a source builds at run time (a plug-in's): throws
+/// std::invalid_argument naming what is wrong.  Cost: O(parameters^2).
+void check_algorithm_entry(const AlgorithmEntry& entry);
+
 /// Every algorithm, for `ascat algorithms` and the command-line options:
 /// the built-in ones in the order of algorithms/registry.cpp, then the
 /// registered ones in the order of registration.  Thread-safe.

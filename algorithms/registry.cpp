@@ -2,6 +2,7 @@
 // those registered at run time.  `ascat algorithms` prints it; the command line
 // offers the union of its parameters.
 #include "algorithms/algorithm.hpp"
+#include "algorithms/plugin_source.hpp"
 
 #include "geometry/errors.hpp"
 
@@ -80,6 +81,7 @@ struct Catalogue {
       check_entry(e, entries);
       entries.push_back(std::move(e));
     }
+    sources.emplace("plugin", plugin_source());
   }
 };
 
@@ -96,6 +98,8 @@ void register_algorithm(AlgorithmEntry entry) {
   check_entry(entry, c.entries);
   c.entries.push_back(std::move(entry));
 }
+
+void check_algorithm_entry(const AlgorithmEntry& entry) { check_entry(entry, {}); }
 
 std::vector<AlgorithmEntry> algorithm_catalogue() {
   Catalogue& c = catalogue();

@@ -14,6 +14,8 @@ add_library(ascat_cli common_options.cpp game_options.cpp algorithms_command.cpp
 target_link_libraries(ascat_cli PUBLIC ascat_engine Boost::program_options)
 add_executable(ascat main.cpp)
 target_link_libraries(ascat PRIVATE ascat_cli)
+# ascat loads plug-ins (`--algorithm plugin:FILE`), which take ascat's symbols.
+ascat_plugin_host(ascat)
 # The conjecture sweep across machines (mpirun) is an optional feature: the
 # install script brings Boost.MPI and Open MPI, and -DASCAT_MPI=OFF builds
 # without them (the sweep then runs on one machine only).

@@ -53,6 +53,7 @@ ascat_test(algorithms/cdpim10_test.cpp)
 ascat_test(algorithms/bt17_test.cpp)
 ascat_test(algorithms/nearest_test.cpp)
 ascat_test(algorithms/registry_test.cpp)
+ascat_test(algorithms/plugin_source_test.cpp)
 
 ascat_test(schedulers/scheduler_test.cpp)
 ascat_test(schedulers/rng_test.cpp)
@@ -128,6 +129,29 @@ ascat_test(cli/plot_cli_test.cpp)
 ascat_test(cli/export_cli_test.cpp)
 ascat_test(cli/render_cli_test.cpp)
 ascat_test(cli/render_browser_test.cpp)
+ascat_test(cli/plugin_cli_test.cpp)
 
 # Where the browser test leaves its screenshot of the player page.
 target_compile_definitions(cli_render_browser_test PRIVATE ASCAT_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/tests/artifacts")
+
+# The plug-ins the tests load: the example (examples/plugin) and the libraries
+# the loader must refuse (cli/bad_plugin.cpp: not a plug-in, another
+# interface version, another ABI).  The in-process test's binary hosts
+# plug-ins as ascat does.
+set(bad_plugins not_a_plugin other_version other_abi)
+set(plugin_definitions ASCAT_K_POINTS="$<TARGET_FILE:k_points>")
+foreach(kind IN LISTS bad_plugins)
+  list(FIND bad_plugins ${kind} index)
+  add_library(bad_plugin_${kind} MODULE cli/bad_plugin.cpp)
+  set_target_properties(bad_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME ${kind})
+  target_compile_definitions(bad_plugin_${kind} PRIVATE ASCAT_BAD_PLUGIN=${index}
+                             ASCAT_CURRENT_VERSION=${ASCAT_PLUGIN_INTERFACE_VERSION})
+  string(TOUPPER ${kind} upper)
+  list(APPEND plugin_definitions ASCAT_${upper}="$<TARGET_FILE:bad_plugin_${kind}>")
+endforeach()
+list(APPEND plugin_definitions ASCAT_PLUGIN_VERSION=${ASCAT_PLUGIN_INTERFACE_VERSION})
+foreach(target algorithms_plugin_source_test cli_plugin_cli_test)
+  target_compile_definitions(${target} PRIVATE ${plugin_definitions})
+  add_dependencies(${target} k_points bad_plugin_not_a_plugin bad_plugin_other_version bad_plugin_other_abi)
+endforeach()
+ascat_plugin_host(algorithms_plugin_source_test)

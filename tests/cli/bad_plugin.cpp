@@ -1,0 +1,25 @@
+// The libraries the plug-in loader must refuse, one per value of
+// ASCAT_BAD_PLUGIN (tests/CMakeLists.txt builds each): 0, a shared object
+// that is not a plug-in; 1, a plug-in built against another interface
+// version; 2, a plug-in of the right version whose compiler had another ABI.
+// None includes ascat's headers: the loader reads the first two symbols as C
+// functions and must stop before it asks for the entry.  The current version
+// comes from the build (ASCAT_CURRENT_VERSION, read from algorithms/plugin.hpp).
+
+#if ASCAT_BAD_PLUGIN == 0
+
+extern "C" int not_an_ascat_plugin(void) { return 0; }
+
+#elif ASCAT_BAD_PLUGIN == 1
+
+extern "C" int ascat_plugin_interface_version(void) { return ASCAT_CURRENT_VERSION + 1; }
+extern "C" const char* ascat_plugin_abi_tag(void) { return "never read"; }
+extern "C" void ascat_plugin_entry(void*) {}
+
+#elif ASCAT_BAD_PLUGIN == 2
+
+extern "C" int ascat_plugin_interface_version(void) { return ASCAT_CURRENT_VERSION; }
+extern "C" const char* ascat_plugin_abi_tag(void) { return "c++ abi 0"; }
+extern "C" void ascat_plugin_entry(void*) {}
+
+#endif
