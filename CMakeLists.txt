@@ -79,3 +79,36 @@ if(benchmark_FOUND AND NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
   add_subdirectory(bench)
 endif()
 
+# The installation (docs/extending.md, "Using ascat as a library"): the ascat
+# binary, the static libraries, the headers of the layers under
+# include/ascat (included as "geometry/point.hpp"), and the CMake package
+# `ascat` with the targets ascat::geometry ... ascat::cli, ascat::plugin (the
+# headers and usage requirements of a plug-in, no library) and ascat::ascat
+# (the binary).
+set(ascat_libraries geometry model algorithms schedulers engine cli)
+foreach(name IN LISTS ascat_libraries)
+  set_target_properties(ascat_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(ascat::${name} ALIAS ascat_${name})
+endforeach()
+set(ascat_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ascat)
+install(TARGETS ascat ascat_geometry ascat_model ascat_algorithms ascat_schedulers ascat_engine ascat_cli ascat_plugin
+        EXPORT ascatTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY geometry model algorithms schedulers engine cli
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ascat
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def")
+install(EXPORT ascatTargets NAMESPACE ascat:: DESTINATION ${ascat_cmake_dir})
+include(CMakePackageConfigHelpers)
+set(ascat_boost_mpi "")
+if(ASCAT_MPI)
+  set(ascat_boost_mpi "mpi serialization")
+endif()
+configure_package_config_file(cmake/ascatConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ascatConfig.cmake
+                              INSTALL_DESTINATION ${ascat_cmake_dir})
+# Before 1.0 a minor version may change the library's interface.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ascatConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ascatConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ascatConfigVersion.cmake
+              cmake/ascat_plugin_host.cmake
+        DESTINATION ${ascat_cmake_dir})

@@ -30,6 +30,18 @@ add_test(NAME layers.AnUpwardIncludeFails
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
 set_tests_properties(layers.AnUpwardIncludeFails PROPERTIES WILL_FAIL TRUE)
 
+# The installation: an outside project and the example plug-in built against
+# it (install_test.cmake).  Not in the sanitized and fuzz builds, whose
+# libraries need instrumentation flags that an outside project does not get.
+if(NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
+  add_test(NAME install.OutsideProject
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -DCXX=${CMAKE_CXX_COMPILER}
+                   -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+  set_tests_properties(install.OutsideProject PROPERTIES TIMEOUT 900)
+endif()
+
 # The fuzz harnesses and their seed corpora (tests fuzz.<harness>).
 add_subdirectory(fuzz)
 

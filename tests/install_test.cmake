@@ -1,0 +1,64 @@
+# The installation as a user meets it (docs/extending.md, "Using ascat as a
+# library"): installs the build tree BUILD into a prefix under WORK, builds the
+# outside program tests/data/outside_project and the example plug-in
+# examples/plugin against that prefix only (find_package(ascat)), runs the
+# program and compares its line with the installed binary's search of the same
+# game, then searches the plug-in with the installed binary.  Run as
+#   cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DWORK=<scratch dir>
+#         -DCXX=<compiler> [-DLAUNCHER=<ccache>] -P install_test.cmake
+# It builds two translation units and never ascat itself (cmake --install
+# copies what the build made).
+foreach(var BUILD SOURCE WORK CXX)
+  if(NOT ${var})
+    message(FATAL_ERROR "install_test.cmake: set ${var}")
+  endif()
+endforeach()
+
+# run(<what> <command...>): runs the command, fails naming <what> with its
+# output unless it exits 0; its standard output is left in `out`.
+macro(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${status}):\n${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+endmacro()
+
+file(REMOVE_RECURSE "${WORK}")
+set(prefix "${WORK}/prefix")
+run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
+
+# The outside projects see the prefix and the system, not the build tree.
+set(configure -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+if(LAUNCHER)
+  list(APPEND configure -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+
+run("configuring the outside project" ${CMAKE_COMMAND} -S "${SOURCE}/tests/data/outside_project"
+    -B "${WORK}/outside" ${configure})
+run("building the outside project" ${CMAKE_COMMAND} --build "${WORK}/outside")
+run("the outside program" "${WORK}/outside/outside")
+set(outside "${out}")
+if(NOT outside MATCHES "^verdict ([a-z-]+), states ([0-9]+)\n$")
+  message(FATAL_ERROR "the outside program printed '${outside}'")
+endif()
+set(verdict "${CMAKE_MATCH_1}")
+set(states "${CMAKE_MATCH_2}")
+
+set(ascat "${prefix}/bin/ascat")
+run("the installed ascat" "${ascat}" search --algorithm alg1 --u alternating --robots 2 --start together --symmetry none --quiet --json)
+string(JSON json_verdict GET "${out}" verdict)
+string(JSON json_states GET "${out}" states)
+if(NOT json_verdict STREQUAL verdict OR NOT json_states STREQUAL states)
+  message(FATAL_ERROR "the outside program found ${verdict} in ${states} states, "
+                      "the installed ascat ${json_verdict} in ${json_states}")
+endif()
+
+run("configuring the example plug-in" ${CMAKE_COMMAND} -S "${SOURCE}/examples/plugin" -B "${WORK}/plugin" ${configure})
+run("building the example plug-in" ${CMAKE_COMMAND} --build "${WORK}/plugin")
+# Two points, three robots: a counterexample (tests/cli/plugin_cli_test.cpp).
+run("searching the plug-in" "${ascat}" search --algorithm "plugin:${WORK}/plugin/k_points.so" --robots 3 --quiet --json)
+string(JSON plugin_verdict GET "${out}" verdict)
+if(NOT plugin_verdict STREQUAL "counterexample")
+  message(FATAL_ERROR "the installed ascat found ${plugin_verdict} for the plug-in with 3 robots:\n${out}")
+endif()
+message(STATUS "outside program: ${verdict}, ${states} states; the plug-in searched by the installed ascat: ${plugin_verdict}")
