@@ -148,9 +148,9 @@ target_compile_definitions(cli_render_browser_test PRIVATE ASCAT_ARTIFACTS_DIR="
 
 # The plug-ins the tests load: the example (examples/plugin) and the libraries
 # the loader must refuse (cli/bad_plugin.cpp: not a plug-in, another
-# interface version, another ABI).  The in-process test's binary hosts
-# plug-ins as ascat does.
-set(bad_plugins not_a_plugin other_version other_abi)
+# interface version, another ABI, another version with a missing symbol).
+# The in-process test's binary hosts plug-ins as ascat does.
+set(bad_plugins not_a_plugin other_version other_abi missing_symbol)
 set(plugin_definitions ASCAT_K_POINTS="$<TARGET_FILE:k_points>")
 foreach(kind IN LISTS bad_plugins)
   list(FIND bad_plugins ${kind} index)
@@ -164,6 +164,9 @@ endforeach()
 list(APPEND plugin_definitions ASCAT_PLUGIN_VERSION=${ASCAT_PLUGIN_INTERFACE_VERSION})
 foreach(target algorithms_plugin_source_test cli_plugin_cli_test)
   target_compile_definitions(${target} PRIVATE ${plugin_definitions})
-  add_dependencies(${target} k_points bad_plugin_not_a_plugin bad_plugin_other_version bad_plugin_other_abi)
+  foreach(kind IN LISTS bad_plugins)
+    add_dependencies(${target} bad_plugin_${kind})
+  endforeach()
+  add_dependencies(${target} k_points)
 endforeach()
 ascat_plugin_host(algorithms_plugin_source_test)

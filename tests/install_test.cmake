@@ -1,9 +1,10 @@
 # The installation as a user meets it (docs/extending.md, "Using ascat as a
 # library"): installs the build tree BUILD into a prefix under WORK, builds the
-# outside program tests/data/outside_project and the example plug-in
-# examples/plugin against that prefix only (find_package(ascat)), runs the
-# program and compares its line with the installed binary's search of the same
-# game, then searches the plug-in with the installed binary.  Run as
+# example plug-in examples/plugin and the outside program
+# tests/data/outside_project against that prefix only (find_package(ascat)),
+# runs the program (which also loads the plug-in) and compares its verdict with
+# the installed binary's search of the same game, then searches the plug-in
+# with the installed binary.  Run as
 #   cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DWORK=<scratch dir>
 #         -DCXX=<compiler> [-DLAUNCHER=<ccache>] -P install_test.cmake
 # It builds two translation units and never ascat itself (cmake --install
@@ -33,16 +34,24 @@ if(LAUNCHER)
   list(APPEND configure -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 endif()
 
+run("configuring the example plug-in" ${CMAKE_COMMAND} -S "${SOURCE}/examples/plugin" -B "${WORK}/plugin" ${configure})
+run("building the example plug-in" ${CMAKE_COMMAND} --build "${WORK}/plugin")
+
 run("configuring the outside project" ${CMAKE_COMMAND} -S "${SOURCE}/tests/data/outside_project"
     -B "${WORK}/outside" ${configure})
 run("building the outside project" ${CMAKE_COMMAND} --build "${WORK}/outside")
-run("the outside program" "${WORK}/outside/outside")
+set(plugin "${WORK}/plugin/k_points.so")
+run("the outside program" "${WORK}/outside/outside" "${plugin}")
 set(outside "${out}")
-if(NOT outside MATCHES "^verdict ([a-z-]+), states ([0-9]+)\n$")
+if(NOT outside MATCHES "^verdict ([a-z-]+), states ([0-9]+)\nplugin:([^\n]*): 1/2 at 1,0 1/2 at 1,1\n$")
   message(FATAL_ERROR "the outside program printed '${outside}'")
 endif()
 set(verdict "${CMAKE_MATCH_1}")
 set(states "${CMAKE_MATCH_2}")
+# (A variable is expanded before the if() runs: the match is read here.)
+if(NOT CMAKE_MATCH_3 STREQUAL plugin)
+  message(FATAL_ERROR "the outside program named the plug-in '${CMAKE_MATCH_3}', not '${plugin}'")
+endif()
 
 set(ascat "${prefix}/bin/ascat")
 run("the installed ascat" "${ascat}" search --algorithm alg1 --u alternating --robots 2 --start together --symmetry none --quiet --json)
@@ -53,10 +62,8 @@ if(NOT json_verdict STREQUAL verdict OR NOT json_states STREQUAL states)
                       "the installed ascat ${json_verdict} in ${json_states}")
 endif()
 
-run("configuring the example plug-in" ${CMAKE_COMMAND} -S "${SOURCE}/examples/plugin" -B "${WORK}/plugin" ${configure})
-run("building the example plug-in" ${CMAKE_COMMAND} --build "${WORK}/plugin")
 # Two points, three robots: a counterexample (tests/cli/plugin_cli_test.cpp).
-run("searching the plug-in" "${ascat}" search --algorithm "plugin:${WORK}/plugin/k_points.so" --robots 3 --quiet --json)
+run("searching the plug-in" "${ascat}" search --algorithm "plugin:${plugin}" --robots 3 --quiet --json)
 string(JSON plugin_verdict GET "${out}" verdict)
 if(NOT plugin_verdict STREQUAL "counterexample")
   message(FATAL_ERROR "the installed ascat found ${plugin_verdict} for the plug-in with 3 robots:\n${out}")

@@ -1,7 +1,9 @@
 // The libraries the plug-in loader must refuse, one per value of
 // ASCAT_BAD_PLUGIN (tests/CMakeLists.txt builds each): 0, a shared object
 // that is not a plug-in; 1, a plug-in built against another interface
-// version; 2, a plug-in of the right version whose compiler had another ABI.
+// version; 2, a plug-in of the right version whose compiler had another ABI;
+// 3, a plug-in of another version that calls a function this ascat does not
+// have (RTLD_NOW refuses it; the loader still reads its version).
 // None includes ascat's headers: the loader reads the first two symbols as C
 // functions and must stop before it asks for the entry.  The current version
 // comes from the build (ASCAT_CURRENT_VERSION, read from algorithms/plugin.hpp).
@@ -21,5 +23,12 @@ extern "C" void ascat_plugin_entry(void*) {}
 extern "C" int ascat_plugin_interface_version(void) { return ASCAT_CURRENT_VERSION; }
 extern "C" const char* ascat_plugin_abi_tag(void) { return "c++ abi 0"; }
 extern "C" void ascat_plugin_entry(void*) {}
+
+#elif ASCAT_BAD_PLUGIN == 3
+
+extern "C" int ascat_function_of_another_version(void);
+extern "C" int ascat_plugin_interface_version(void) { return ASCAT_CURRENT_VERSION + 1; }
+extern "C" const char* ascat_plugin_abi_tag(void) { return "never read"; }
+extern "C" void ascat_plugin_entry(void*) { ascat_function_of_another_version(); }
 
 #endif

@@ -117,6 +117,10 @@ TEST(PluginCli, BadPluginsAreRefused) {
              "built against interface version " + std::to_string(ASCAT_PLUGIN_VERSION + 1) + ", this ascat has " +
                  std::to_string(ASCAT_PLUGIN_VERSION) + ": rebuild it against this ascat's headers");
   expect_bad(std::string("search --algorithm plugin:") + ASCAT_OTHER_ABI + " --robots 2", "built with ABI 'c++ abi 0'");
+  // Another version that needs a function this ascat lacks: the version,
+  // not the missing symbol, says what to do.
+  expect_bad(std::string("search --algorithm plugin:") + ASCAT_MISSING_SYMBOL + " --robots 2",
+             "built against interface version " + std::to_string(ASCAT_PLUGIN_VERSION + 1));
   // Every command resolves the name alike.
   expect_bad(std::string("simulate --algorithm plugin:") + ASCAT_OTHER_VERSION, "rebuild it against this ascat's headers");
 }

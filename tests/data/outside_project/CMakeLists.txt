@@ -8,3 +8,5 @@ project(ascat_outside LANGUAGES CXX)
 find_package(ascat 0.1 REQUIRED)
 add_executable(outside main.cpp)
 target_link_libraries(outside PRIVATE ascat::engine)
+# It loads plug-ins (its optional argument): it exports ascat's symbols.
+ascat_plugin_host(outside)
