@@ -108,7 +108,13 @@ ExplorationLimits exploration_limits(const po::variables_map& vm) {
 }
 
 void check_exact(const Setup& s) {
-  if (!s.algorithm->alternatives(View{s.model.dimension, true, std::vector<Point>{Point{}}}, s.expansion).front().exact) {
+  // One view of the model, a robot that shares its location: its sensors
+  // only, since an algorithm (a plug-in's) may read which ones the view has.
+  View probe;
+  probe.dimension = s.model.dimension;
+  if (s.model.weak_local()) probe.others_here = true;
+  if (s.model.sees()) probe.occupied = std::vector<Point>{Point{}};
+  if (!s.algorithm->alternatives(probe, s.expansion).front().exact) {
     throw InputError("algorithm '" + s.algorithm->spec().name + "' with these parameters is not exact (simulation only)");
   }
 }
