@@ -7,9 +7,11 @@
 
 #include "algorithms/plugin.hpp"
 #include "geometry/errors.hpp"
+#include "geometry/text_io.hpp"
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -25,6 +27,45 @@ using VersionFunction = int (*)();
 using TagFunction = const char* (*)();
 using EntryFunction = void (*)(AlgorithmEntry*);
 
+/// The view as a message shows it: "dimension 2, others here: yes,
+/// occupied: 0,0 1,0".
+std::string view_text(const View& v) {
+  std::string s = "dimension " + std::to_string(v.dimension);
+  if (v.others_here) s += std::string(", others here: ") + (*v.others_here ? "yes" : "no");
+  if (v.occupied) {
+    s += ", occupied:";
+    for (const Point& p : *v.occupied) s += " " + excerpt(format_point(p), 60);
+  }
+  return s;
+}
+
+/// What is wrong with `d` as an answer for `view`, or "" when nothing is:
+/// the invariants of Distribution (positive probabilities, distinct
+/// destinations, probabilities plus a non-negative residual summing to 1),
+/// real destinations on the line, non-negative coins.
+std::string distribution_fault(const Distribution& d, const View& view) {
+  if (d.outcomes.empty()) return "no outcome";
+  if (d.residual < 0) return "a negative residual " + excerpt(format_rational(d.residual));
+  std::vector<const Point*> destinations;
+  for (const Outcome& o : d.outcomes) {
+    if (o.probability <= 0) return "the probability " + excerpt(format_rational(o.probability)) + " is not positive";
+    if (o.coins < 0) return "a negative coin count";
+    if (view.dimension == 1 && !o.destination.is_real()) {
+      return "the destination " + excerpt(format_point(o.destination)) + " is off the line";
+    }
+    destinations.push_back(&o.destination);
+  }
+  std::sort(destinations.begin(), destinations.end(), [](const Point* a, const Point* b) { return *a < *b; });
+  for (std::size_t i = 1; i < destinations.size(); ++i) {
+    if (*destinations[i] == *destinations[i - 1]) {
+      return "the destination " + excerpt(format_point(*destinations[i])) + " twice (merge with add_merged())";
+    }
+  }
+  const Rational sum = d.total() + d.residual;
+  if (sum != 1) return "probabilities and residual sum to " + excerpt(format_rational(sum)) + ", not 1";
+  return "";
+}
+
 /// The plug-in's algorithm under its `plugin:FILE` name.  A plug-in cannot
 /// know the name it is loaded under, and spec() must return the name that
 /// rebuilds the algorithm (certificates store it), so every algorithm of a
@@ -32,6 +73,13 @@ using EntryFunction = void (*)(AlgorithmEntry*);
 /// one added to Algorithm must be added here (and bumps the interface
 /// version).  The wrapper holds nothing mutable, so it is as safe to share
 /// between threads as the algorithm it wraps.
+///
+/// The distributions are checked before the engine sees them: a built-in
+/// algorithm's are trusted (its tests check them), but a plug-in's are
+/// someone else's code, and a malformed one would make every verdict
+/// wrong, the certificate checker's included, since it asks the same
+/// plug-in.  A fault is an AlgorithmFailure, which stops a search as a limit
+/// does.  Cost: O(k log k) comparisons for k outcomes, per call.
 class PluginAlgorithm final : public Algorithm {
 public:
   PluginAlgorithm(std::unique_ptr<Algorithm> inner, std::string name)
@@ -44,10 +92,15 @@ public:
   }
   Requirements requirements() const override { return inner_->requirements(); }
   std::vector<Distribution> alternatives(const View& view, const Expansion& e) const override {
-    return inner_->alternatives(view, e);
+    std::vector<Distribution> a = inner_->alternatives(view, e);
+    if (a.empty()) fail(view, "alternatives() returned no distribution");
+    check(a, view, "alternative");
+    return a;
   }
   std::vector<Distribution> suggested_alternatives(const View& view, const std::vector<Point>& points) const override {
-    return inner_->suggested_alternatives(view, points);
+    std::vector<Distribution> a = inner_->suggested_alternatives(view, points);
+    check(a, view, "suggested alternative");
+    return a;
   }
   bool takes_suggestions() const override { return inner_->takes_suggestions(); }
   bool frame_invariant(const View& view) const override { return inner_->frame_invariant(view); }
@@ -56,6 +109,16 @@ public:
   bool infinite() const override { return inner_->infinite(); }
 
 private:
+  [[noreturn]] void fail(const View& view, const std::string& what) const {
+    throw AlgorithmFailure(excerpt(name_, 200) + ": for the view (" + view_text(view) + "): " + what);
+  }
+  void check(const std::vector<Distribution>& a, const View& view, const char* kind) const {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string fault = distribution_fault(a[i], view);
+      if (!fault.empty()) fail(view, std::string(kind) + " " + std::to_string(i + 1) + ": " + fault);
+    }
+  }
+
   std::unique_ptr<Algorithm> inner_;
   std::string name_;
 };

@@ -21,7 +21,11 @@ namespace ascat {
 /// line naming FILE, when the file cannot be opened (dlerror's text), is
 /// not an ascat plug-in (a symbol is missing), was built against another
 /// interface version or with another ABI tag, or its entry is malformed or
-/// its entry function throws.
+/// its entry function throws.  The algorithms it builds check every
+/// distribution the plug-in answers (positive probabilities, distinct
+/// destinations, real ones on the line, probabilities and residual summing
+/// to 1) and throw AlgorithmFailure, naming the plug-in, the view and the
+/// fault, for a malformed one.
 ///
 /// The plug-in's undefined symbols resolve against the program: it must
 /// export the interface's symbols (cmake/plugin_host.cmake).  Thread-safe.

@@ -148,14 +148,16 @@ target_compile_definitions(cli_render_browser_test PRIVATE ASCAT_ARTIFACTS_DIR="
 
 # The plug-ins the tests load: the example (examples/plugin) and the libraries
 # the loader must refuse (cli/bad_plugin.cpp: not a plug-in, another
-# interface version, another ABI, another version with a missing symbol).
+# interface version, another ABI, another version with a missing symbol, a
+# malformed distribution).
 # The in-process test's binary hosts plug-ins as ascat does.
-set(bad_plugins not_a_plugin other_version other_abi missing_symbol)
+set(bad_plugins not_a_plugin other_version other_abi missing_symbol half_mass)
 set(plugin_definitions ASCAT_K_POINTS="$<TARGET_FILE:k_points>")
 foreach(kind IN LISTS bad_plugins)
   list(FIND bad_plugins ${kind} index)
   add_library(bad_plugin_${kind} MODULE cli/bad_plugin.cpp)
   set_target_properties(bad_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME ${kind})
+  target_link_libraries(bad_plugin_${kind} PRIVATE ascat::plugin)
   target_compile_definitions(bad_plugin_${kind} PRIVATE ASCAT_BAD_PLUGIN=${index}
                              ASCAT_CURRENT_VERSION=${ASCAT_PLUGIN_INTERFACE_VERSION})
   string(TOUPPER ${kind} upper)

@@ -1,8 +1,8 @@
 // C++ plug-ins from the command line (docs/extending.md, "A C++ plug-in"):
 // the example plug-in k-points (examples/plugin) searched with
 // `--algorithm plugin:FILE --param k=...`, its certificate verified, and the
-// refusals of bad plug-ins and parameters (exit 2, one line naming the file
-// or the parameter).
+// refusals of bad plug-ins, malformed distributions and bad parameters (exit
+// 2, one line naming the file or the parameter).
 //
 // Why the verdicts hold.  k-points moves a robot that is not alone to one of
 // (1, 0), ..., (1, k-1) of its frame.  k = 1: the rule is deterministic, so
@@ -123,6 +123,21 @@ TEST(PluginCli, BadPluginsAreRefused) {
              "built against interface version " + std::to_string(ASCAT_PLUGIN_VERSION + 1));
   // Every command resolves the name alike.
   expect_bad(std::string("simulate --algorithm plugin:") + ASCAT_OTHER_VERSION, "rebuild it against this ascat's headers");
+}
+
+TEST(PluginCli, AMalformedDistributionStopsTheSearch) {
+  // The loader checks what a plug-in answers: the run stops with exit
+  // status 2 and the message names the plug-in, the view and the fault.
+  const std::string file = ASCAT_HALF_MASS;
+  for (const std::string command : {"search", "simulate"}) {
+    const std::string cmd = command + " --algorithm plugin:" + file + " --robots 2";
+    const RunResult r = run_ascat(cmd);
+    EXPECT_EQ(r.status, 2) << show(cmd, r);
+    const std::size_t at = r.err.find("plugin:" + file + ": for the view (dimension 2, others here: yes");
+    ASSERT_NE(at, std::string::npos) << show(cmd, r);
+    EXPECT_NE(r.err.find("): alternative 1: probabilities and residual sum to 1/2, not 1", at), std::string::npos)
+        << show(cmd, r);
+  }
 }
 
 TEST(PluginCli, BadParametersAreRefused) {
