@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(ascat LANGUAGES CXX)
+project(ascat VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -65,6 +65,8 @@ if(ASCAT_SANITIZE OR ASCAT_FUZZ)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ascat_plugin_host)
+include(GNUInstallDirs)
 
 # The layers, each depending on those above it (docs/architecture.md).
 add_subdirectory(geometry)
@@ -84,6 +86,9 @@ endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The example plug-in, built against the tree as against an install; the
+  # tests load it.
+  add_subdirectory(examples/plugin)
   add_subdirectory(tests)
 endif()
 find_package(benchmark QUIET)
@@ -91,3 +96,37 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND AND NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
   add_subdirectory(bench)
 endif()
+
+# The installation (docs/extending.md, "Using ascat as a library"): the ascat
+# binary, the static libraries, the headers of the layers under
+# include/ascat (included as "geometry/point.hpp"), and the CMake package
+# `ascat` with the targets ascat::geometry ... ascat::cli, ascat::plugin (the
+# headers and usage requirements of a plug-in, no library) and ascat::ascat
+# (the binary).
+set(ascat_libraries geometry model algorithms schedulers engine cli)
+foreach(name IN LISTS ascat_libraries)
+  set_target_properties(ascat_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(ascat::${name} ALIAS ascat_${name})
+endforeach()
+set(ascat_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ascat)
+install(TARGETS ascat ascat_geometry ascat_model ascat_algorithms ascat_schedulers ascat_engine ascat_cli ascat_plugin
+        EXPORT ascatTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY geometry model algorithms schedulers engine cli
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ascat
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def")
+install(EXPORT ascatTargets NAMESPACE ascat:: DESTINATION ${ascat_cmake_dir})
+include(CMakePackageConfigHelpers)
+set(ascat_boost_mpi "")
+if(ASCAT_MPI)
+  set(ascat_boost_mpi "mpi serialization")
+endif()
+configure_package_config_file(cmake/ascatConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ascatConfig.cmake
+                              INSTALL_DESTINATION ${ascat_cmake_dir})
+# Before 1.0 a minor version may change the library's interface.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ascatConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ascatConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ascatConfigVersion.cmake
+              cmake/ascat_plugin_host.cmake
+        DESTINATION ${ascat_cmake_dir})

@@ -108,13 +108,16 @@ ExplorationLimits exploration_limits(const po::variables_map& vm) {
 }
 
 void check_exact(const Setup& s) {
-  // A view the model can give: every robot on one point.
-  View v{s.model.dimension, std::nullopt, std::nullopt};
-  if (s.model.weak_local()) v.others_here = true;
-  if (s.model.sees()) v.occupied = std::vector<Point>{Point{}};
+  // One view of the model, a robot that shares its location: its sensors
+  // only, since an algorithm (a plug-in's, a Python rule) may read which
+  // ones the view has.
+  View probe;
+  probe.dimension = s.model.dimension;
+  if (s.model.weak_local()) probe.others_here = true;
+  if (s.model.sees()) probe.occupied = std::vector<Point>{Point{}};
   bool exact = true;
   try {
-    exact = s.algorithm->alternatives(v, s.expansion).front().exact;
+    exact = s.algorithm->alternatives(probe, s.expansion).front().exact;
   } catch (const AlgorithmFailure&) {
     // A user's rule that cannot answer here fails again where the search
     // meets this view, which then reports what it explored before.

@@ -30,6 +30,18 @@ add_test(NAME layers.AnUpwardIncludeFails
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.cmake)
 set_tests_properties(layers.AnUpwardIncludeFails PROPERTIES WILL_FAIL TRUE)
 
+# The installation: an outside project and the example plug-in built against
+# it (install_test.cmake).  Not in the sanitized and fuzz builds, whose
+# libraries need instrumentation flags that an outside project does not get.
+if(NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
+  add_test(NAME install.OutsideProject
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -DCXX=${CMAKE_CXX_COMPILER}
+                   -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+  set_tests_properties(install.OutsideProject PROPERTIES TIMEOUT 900)
+endif()
+
 # The fuzz harnesses and their seed corpora (tests fuzz.<harness>).
 add_subdirectory(fuzz)
 
@@ -53,6 +65,7 @@ ascat_test(algorithms/cdpim10_test.cpp)
 ascat_test(algorithms/bt17_test.cpp)
 ascat_test(algorithms/nearest_test.cpp)
 ascat_test(algorithms/registry_test.cpp)
+ascat_test(algorithms/plugin_source_test.cpp)
 
 ascat_test(schedulers/scheduler_test.cpp)
 ascat_test(schedulers/rng_test.cpp)
@@ -132,9 +145,37 @@ ascat_test(cli/plot_cli_test.cpp)
 ascat_test(cli/export_cli_test.cpp)
 ascat_test(cli/render_cli_test.cpp)
 ascat_test(cli/render_browser_test.cpp)
+ascat_test(cli/plugin_cli_test.cpp)
 
 # Where the browser test leaves its screenshot of the player page.
 target_compile_definitions(cli_render_browser_test PRIVATE ASCAT_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/tests/artifacts")
+
+# The plug-ins the tests load: the example (examples/plugin) and the libraries
+# the loader must refuse (cli/bad_plugin.cpp: not a plug-in, another
+# interface version, another ABI, another version with a missing symbol, a
+# malformed distribution).
+# The in-process test's binary hosts plug-ins as ascat does.
+set(bad_plugins not_a_plugin other_version other_abi missing_symbol half_mass)
+set(plugin_definitions ASCAT_K_POINTS="$<TARGET_FILE:k_points>")
+foreach(kind IN LISTS bad_plugins)
+  list(FIND bad_plugins ${kind} index)
+  add_library(bad_plugin_${kind} MODULE cli/bad_plugin.cpp)
+  set_target_properties(bad_plugin_${kind} PROPERTIES PREFIX "" OUTPUT_NAME ${kind})
+  target_link_libraries(bad_plugin_${kind} PRIVATE ascat::plugin)
+  target_compile_definitions(bad_plugin_${kind} PRIVATE ASCAT_BAD_PLUGIN=${index}
+                             ASCAT_CURRENT_VERSION=${ASCAT_PLUGIN_INTERFACE_VERSION})
+  string(TOUPPER ${kind} upper)
+  list(APPEND plugin_definitions ASCAT_${upper}="$<TARGET_FILE:bad_plugin_${kind}>")
+endforeach()
+list(APPEND plugin_definitions ASCAT_PLUGIN_VERSION=${ASCAT_PLUGIN_INTERFACE_VERSION})
+foreach(target algorithms_plugin_source_test cli_plugin_cli_test)
+  target_compile_definitions(${target} PRIVATE ${plugin_definitions})
+  foreach(kind IN LISTS bad_plugins)
+    add_dependencies(${target} bad_plugin_${kind})
+  endforeach()
+  add_dependencies(${target} k_points)
+endforeach()
+ascat_plugin_host(algorithms_plugin_source_test)
 
 # The Python module and the examples of examples/python, through pytest
 # (Debian's python3-pytest), with the module of this build tree (which the
