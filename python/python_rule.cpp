@@ -215,6 +215,8 @@ struct RuleClass {
   Multiplicity multiplicity = Multiplicity::none;
   Moves moves = Moves::rigid;
   bool infinite = false;
+  bool has_frame_invariant = false;   // a frame_invariant(view) method
+  bool has_scales_with_view = false;  // a scales_with_view(view) method
   std::vector<std::pair<std::string, std::string>> parameters;  // name, default
   std::string doc;
 };
@@ -245,6 +247,14 @@ public:
     return r;
   }
   bool infinite() const override { return class_.infinite; }
+  // The two promises of the Algorithm interface that let a search ask less
+  // (fewer frames, one answer per shape of view), when the class makes them.
+  bool frame_invariant(const View& view) const override {
+    return class_.has_frame_invariant && promise("frame_invariant", invariant_, view);
+  }
+  bool scales_with_view(const View& view) const override {
+    return class_.has_scales_with_view && promise("scales_with_view", scales_, view);
+  }
 
   std::vector<Distribution> alternatives(const View& view, const Expansion& e) const override {
     // The rule is a function of the view (docs/python.md): one answer per
@@ -305,6 +315,47 @@ private:
     return t;
   }
 
+  /// The rule's answer to `method(view)`, True or False, asked once per
+  /// distinct view like distribution() and kept in `answers`.
+  bool promise(const char* method, std::unordered_map<std::string, bool>& answers, const View& view) const {
+    const std::string key = cache_key(view, 0);
+    {
+      const std::shared_lock<std::shared_mutex> read(cache_lock_);
+      const auto it = answers.find(key);
+      if (it != answers.end()) return it->second;
+    }
+    const py::gil_scoped_acquire gil;
+    bool answer = false;
+    try {
+      py::object r = instance_.attr(method)(python_view(view, Expansion{}));
+      if (!py::isinstance<py::bool_>(r)) fail(view, std::string(method) + "() returned " + text_of(r) + ", not True or False");
+      answer = r.cast<bool>();
+    } catch (py::error_already_set& err) {
+      fail(view, std::string(method) + "() raised " + last_line(err));
+    }
+    const std::unique_lock<std::shared_mutex> write(cache_lock_);
+    return answers.emplace(key, answer).first->second;
+  }
+
+  /// The view as the rule sees it.  Precondition: the GIL is held.
+  static py::object python_view(const View& v, const Expansion& e) {
+    py::object view = py::module_::import("types").attr("SimpleNamespace")();
+    view.attr("dimension") = v.dimension;
+    view.attr("others_here") = v.others_here ? py::object(py::bool_(*v.others_here)) : py::none();
+    view.attr("max_outcomes") = e.max_outcomes;
+    if (v.occupied) {
+      py::list occupied;
+      for (const Point& p : *v.occupied) {
+        py::object x = fraction_type()(format_rational(p.x)), y = fraction_type()(format_rational(p.y));
+        occupied.append(py::make_tuple(x, y));
+      }
+      view.attr("occupied") = occupied;
+    } else {
+      view.attr("occupied") = py::none();
+    }
+    return view;
+  }
+
   /// Asks Python and checks the answer.  Precondition: the GIL is held.
   Distribution ask(const View& v, const Expansion& e) const {
     py::object answer;
@@ -312,20 +363,7 @@ private:
     const unsigned long thread = PyThread_get_thread_ident();
     const bool timed = spec_.call_timeout > 0;
     try {
-      py::object view = py::module_::import("types").attr("SimpleNamespace")();
-      view.attr("dimension") = v.dimension;
-      view.attr("others_here") = v.others_here ? py::object(py::bool_(*v.others_here)) : py::none();
-      view.attr("max_outcomes") = e.max_outcomes;
-      if (v.occupied) {
-        py::list occupied;
-        for (const Point& p : *v.occupied) {
-          py::object x = fraction_type()(format_rational(p.x)), y = fraction_type()(format_rational(p.y));
-          occupied.append(py::make_tuple(x, y));
-        }
-        view.attr("occupied") = occupied;
-      } else {
-        view.attr("occupied") = py::none();
-      }
+      py::object view = python_view(v, e);
       if (timed) {
         const auto span = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(spec_.call_timeout));
         Watchdog::instance().begin(thread, Clock::now() + span);
@@ -388,6 +426,7 @@ private:
   AlgorithmSpec spec_;
   mutable std::shared_mutex cache_lock_;
   mutable std::unordered_map<std::string, Distribution> cache_;
+  mutable std::unordered_map<std::string, bool> invariant_, scales_;
 };
 
 /// Reads what class `name` of `file` declares.  Precondition: the GIL.
@@ -416,6 +455,8 @@ RuleClass read_class(const std::string& file, const std::string& name, py::objec
   c.vision = flag("vision") ? Vision::locations : Vision::blind;
   c.multiplicity = flag("multiplicity") ? Multiplicity::weak_local : Multiplicity::none;
   c.infinite = flag("infinite");
+  c.has_frame_invariant = py::hasattr(cls, "frame_invariant");
+  c.has_scales_with_view = py::hasattr(cls, "scales_with_view");
   if (py::object m = attr("moves")) c.moves = parse_moves(parameter_text(m));
   if (py::object p = attr("parameters")) {
     if (!py::isinstance<py::dict>(p)) throw InputError(who + "`parameters` must be a dict of name: default");

@@ -44,3 +44,11 @@ class NearestLine:
         outcomes = [o for o in outcomes if o[0] > 0]
         coins = math.ceil(math.log2(len(outcomes))) if len(outcomes) > 1 else 0
         return [(p, dest, coins) for p, dest in outcomes]
+
+    def frame_invariant(self, view):
+        # Optional: True when, for this view, the answer in global
+        # coordinates does not depend on the robot's frame; the search then
+        # tries one frame instead of every one.  Here f q and -f q turn and
+        # scale with q, and a tie on the line is split symmetrically; only
+        # the unit moves of a robot that sees nobody else depend on the frame.
+        return any(x != 0 for (x, _) in view.occupied) or self.p + self.a == 0

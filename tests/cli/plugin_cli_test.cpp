@@ -57,8 +57,12 @@ TEST(PluginCli, AlgorithmsListIsUnaffected) {
   const RunResult r = run_ascat("algorithms");
   ASSERT_EQ(r.status, 0) << show("algorithms", r);
   EXPECT_NE(r.out.find("\nalg1 "), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("plugin"), std::string::npos) << r.out;
+  // The catalogue lists no plug-in; its last line names the sources of
+  // algorithms from files, the plug-ins' among them.
+  const std::string catalogue = r.out.substr(0, r.out.find("\nand algorithms from files"));
+  EXPECT_EQ(catalogue.find("plugin"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("k-points"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plugin:FILE"), std::string::npos) << r.out;
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
@@ -88,9 +92,6 @@ TEST(PluginCli, TwoPointsScatterTwoRobots) {
 TEST(PluginCli, OnePointIsACounterexample) {
   const std::string cmd = kSearch + " --param k=1 --robots 3 --quiet";
   const RunResult r = run_ascat(cmd);
-  if (r.status == 1 && r.err.find("search option of an unknown type") != std::string::npos) {
-    GTEST_SKIP() << "ascat search cannot yet store --param in its options (cli/search_command.cpp, option_text)";
-  }
   ASSERT_EQ(r.status, 0) << show(cmd, r);
   EXPECT_EQ(first_line(r.out), "COUNTEREXAMPLE") << r.out;
 }

@@ -94,9 +94,13 @@ TEST(PythonCli, ACertificateVerifiesUntilItsFileChanges) {
 
 TEST(PythonCli, ParametersOfARuleComeWithParam) {
   const std::string rule = "python:" + kExamples + "periodic_rule.py:PeriodicU";
-  RunResult r = run_ascat({"search", "--algorithm", rule, "--u", "alternating", "--robots", "2", "--quiet"});
+  // A catalogue parameter's option works when the rule declares that name
+  // (u), and is refused otherwise (weights).
+  RunResult r = run_ascat({"search", "--algorithm", rule, "--weights", "geometric", "--robots", "2", "--quiet"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--u is not a parameter of algorithm"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--weights is not a parameter of algorithm"), std::string::npos) << r.err;
+  r = run_ascat({"search", "--algorithm", rule, "--u", "1,0;0,1", "--robots", "2", "--max-states", "50", "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
   r = run_ascat({"search", "--algorithm", rule, "--param", "k=1", "--robots", "2", "--quiet"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("'k' is not a parameter"), std::string::npos) << r.err;
@@ -109,6 +113,28 @@ TEST(PythonCli, ParametersOfARuleComeWithParam) {
   r = run_ascat({"search", "--algorithm", "python:" + kExamples + "no_such_rule.py:X", "--quiet"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1u) << r.err;
+}
+
+TEST(PythonCli, ARuleSearchResumesFromItsCheckpointWithItsParameters) {
+  // --param is stored in the checkpoint, one line per pair, and the rule is
+  // rebuilt from it (with the file's digest) when the search resumes.
+  const std::string dir = temp_path("python-rule-checkpoint");
+  fs::remove_all(dir);
+  const std::vector<std::string> search = {"search", "--algorithm", "python:" + kExamples + "periodic_rule.py:PeriodicU",
+                                           "--param", "u=1,0;-1/2,1;-1/2,-1", "--robots", "3", "--max-states", "20000",
+                                           "--json", "--quiet", "--threads", "1"};
+  const RunResult whole = run_ascat(search);
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  std::vector<std::string> cut = search;
+  for (const char* a : {"--checkpoint", "", "--time-limit", "0.05"}) cut.push_back(a);
+  cut[cut.size() - 3] = dir;
+  const RunResult first = run_ascat(cut);
+  ASSERT_EQ(first.status, 0) << first.err;
+  ASSERT_TRUE(fs::exists(dir + "/search.ckpt"));
+  const RunResult resumed = run_ascat({"search", "--resume", dir, "--time-limit", "0", "--json", "--quiet"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const nlohmann::json a = json_of(whole), b = json_of(resumed);
+  for (const char* k : {"verdict", "states", "transitions", "expanded", "end_components"}) EXPECT_EQ(a[k], b[k]) << k;
 }
 
 }  // namespace

@@ -140,7 +140,7 @@ class NoMethod:
   EXPECT_THROW(find_algorithm("python:" + file + ":Missing"), InputError);
   EXPECT_THROW(find_algorithm("python:" + file + ":NoDimension"), InputError);
   EXPECT_THROW(find_algorithm("python:" + file + ":NoMethod"), InputError);
-  const std::string broken = rule_file("broken.py", "this is not python\n");
+  const std::string broken = rule_file("broken.py", "def broken(:\n");
   try {
     find_algorithm("python:" + broken + ":X");
     FAIL() << "no error";
