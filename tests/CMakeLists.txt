@@ -37,7 +37,8 @@ if(NOT ASCAT_SANITIZE AND NOT ASCAT_FUZZ)
   add_test(NAME install.OutsideProject
            COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -DCXX=${CMAKE_CXX_COMPILER}
-                   -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                   -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DPYTHON=${Python_EXECUTABLE}
+                   -DPYTHON_DIR=${ASCAT_PYTHON_INSTALL_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
   set_tests_properties(install.OutsideProject PROPERTIES TIMEOUT 900)
 endif()

@@ -6,7 +6,9 @@
 # the installed binary's search of the same game, then searches the plug-in
 # with the installed binary.  Run as
 #   cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DWORK=<scratch dir>
-#         -DCXX=<compiler> [-DLAUNCHER=<ccache>] -P install_test.cmake
+#         -DCXX=<compiler> [-DLAUNCHER=<ccache>] [-DPYTHON=<python3> -DPYTHON_DIR=<dir under
+#         the prefix>] -P install_test.cmake
+# With PYTHON it also imports the installed Python module from the prefix.
 # It builds two translation units and never ascat itself (cmake --install
 # copies what the build made).
 foreach(var BUILD SOURCE WORK CXX)
@@ -67,5 +69,20 @@ run("searching the plug-in" "${ascat}" search --algorithm "plugin:${plugin}" --r
 string(JSON plugin_verdict GET "${out}" verdict)
 if(NOT plugin_verdict STREQUAL "counterexample")
   message(FATAL_ERROR "the installed ascat found ${plugin_verdict} for the plug-in with 3 robots:\n${out}")
+endif()
+# The installed Python module, from the prefix alone, searches the same game.
+if(PYTHON)
+  # (No ';' in the script: CMake would cut the argument there.)
+  set(script [[
+import ascat, sys
+r = ascat.search(algorithm="alg1", u="alternating", robots=2, start="together", symmetry="none", quiet=True)
+assert ascat.__file__.startswith(sys.argv[1]), ascat.__file__
+print(r["verdict"], r["states"])
+]])
+  run("the installed Python module" ${CMAKE_COMMAND} -E env "PYTHONPATH=${prefix}/${PYTHON_DIR}" "${PYTHON}" -c
+      "${script}" "${prefix}")
+  if(NOT out STREQUAL "${verdict} ${states}\n")
+    message(FATAL_ERROR "the installed Python module found '${out}', the outside program ${verdict} in ${states} states")
+  endif()
 endif()
 message(STATUS "outside program: ${verdict}, ${states} states; the plug-in searched by the installed ascat: ${plugin_verdict}")
