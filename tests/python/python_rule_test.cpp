@@ -128,6 +128,45 @@ class Bad:
   }
 }
 
+TEST_F(PythonRule, AnInfiniteRuleDeclaresItsResidualMass) {
+  const std::string file = rule_file("geometric.py", R"(
+from fractions import Fraction
+class Geometric:
+    """hop 2^-i with probability 2^-i, the first max_outcomes of them"""
+    dimension = 1
+    vision = False
+    multiplicity = True
+    infinite = True
+    def distribution(self, view):
+        if not view.others_here:
+            return [(Fraction(1), 0)]
+        n = view.max_outcomes
+        return {"outcomes": [(Fraction(1, 2 ** i), Fraction(1, 2 ** i)) for i in range(1, n + 1)],
+                "residual": Fraction(1, 2 ** n)}
+class Finite:
+    dimension = 1
+    vision = False
+    multiplicity = True
+    def distribution(self, view):
+        return {"outcomes": [(Fraction(1, 2), 0)], "residual": Fraction(1, 2)}
+)");
+  const auto geometric = make_algorithm(AlgorithmSpec{"python:" + file + ":Geometric", {}, 2});
+  EXPECT_TRUE(geometric->infinite());
+  const Distribution d = geometric->distribution(View{1, true, std::nullopt}, Expansion{5});
+  ASSERT_EQ(d.outcomes.size(), 5u);
+  EXPECT_EQ(d.residual, Rational(1, 32));
+  EXPECT_EQ(d.outcomes[4].destination, Point(Rational(1, 32), Rational(0)));
+  // Another --max-outcomes is another answer, not the cached one.
+  EXPECT_EQ(geometric->distribution(View{1, true, std::nullopt}, Expansion{3}).outcomes.size(), 3u);
+  const auto finite = make_algorithm(AlgorithmSpec{"python:" + file + ":Finite", {}, 2});
+  try {
+    finite->distribution(View{1, true, std::nullopt});
+    FAIL() << "a residual without infinite = True was accepted";
+  } catch (const AlgorithmFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("needs `infinite = True`"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(PythonRule, BadFilesAndClassesAreInputErrors) {
   const std::string file = rule_file("classes.py", R"(
 class NoDimension:
