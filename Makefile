@@ -15,6 +15,7 @@ FUZZ_BUILD     ?= build-fuzz
 FUZZ_SECONDS   ?= 60
 CHECKED_FLAGS  := -DCMAKE_BUILD_TYPE=Checked -DCMAKE_CXX_FLAGS_CHECKED="-O1 -g1"
 SANITIZER_ENV  := ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1 \
+                  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
                   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 .PHONY: all deps configure build demo test bench clean test-sanitize fuzz
@@ -37,13 +38,15 @@ test: build
 	@cd $(BUILD) && ctest --output-on-failure --no-tests=error -j$(JOBS)
 
 # The whole ctest suite, every target built with ASan + UBSan (g++), but
-# for the two tests that hold the process to a resident size or an address
-# space: ASan's shadow memory and quarantine make both meaningless (its
-# shadow alone reserves terabytes of address space), and the one that runs
+# for the three tests that hold the process to a resident size or an address
+# space: ASan's shadow memory and quarantine make them meaningless (its
+# shadow alone reserves terabytes of address space; a sanitized ascat with
+# its embedded Python passed 256 MiB before it had explored anything), and
+# the one that runs
 # the whole of Table 1 (`ascat reproduce --quick`): six minutes of CPU under
 # the sanitizers for searches that the search and CLI tests already run
 # under them.  They run in the normal build only, and this target says so.
-SANITIZE_EXCLUDED := LimitsCli\.ASmallMemoryLimitHolds|LimitsCli\.AnAllocationFailureIsTheMemoryLimit|Reproduce\.QuickAgreesWithThePaperCellByCell
+SANITIZE_EXCLUDED := LimitsCli\.ASmallMemoryLimitHolds|LimitsCli\.AnAllocationFailureIsTheMemoryLimit|LimitsCli\.AHugeTableIsRefusedByTheMemoryLimit|Reproduce\.QuickAgreesWithThePaperCellByCell
 test-sanitize: deps
 	@cmake -S . -B $(SANITIZE_BUILD) $(CHECKED_FLAGS) -DBUILD_TESTING=ON -DASCAT_SANITIZE=ON \
 	  -DASCAT_TEST_COMPILE_OPTIONS="-O0;-g1" >/dev/null
