@@ -51,6 +51,22 @@ class Count:
 
 View line_view(std::vector<Point> occupied) { return View{1, std::nullopt, std::move(occupied)}; }
 
+/// The message of the E that `f` throws; a test failure (and "") when it
+/// throws none.
+template <class E, class F>
+std::string message_of(F f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "nothing was thrown";
+  return "";
+}
+
+/// Whether `text` holds `part`.
+bool holds(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
 class PythonRule : public ::testing::Test {
 protected:
   static void SetUpTestSuite() { python::register_python_source(python::Interpreter::embedded); }
@@ -113,18 +129,14 @@ class Bad:
         raise KeyError('lonely')
 )");
   const auto bad = make_algorithm(AlgorithmSpec{"python:" + file + ":Bad", {}, 2});
-  try {
-    bad->distribution(View{2, true, std::nullopt});
-    FAIL() << "no failure";
-  } catch (const AlgorithmFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("on view (dimension 2, others here: yes)"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("sum to 3/4, not 1"), std::string::npos) << e.what();
+  {
+    const std::string m = message_of<AlgorithmFailure>([&] { bad->distribution(View{2, true, std::nullopt}); });
+    EXPECT_TRUE(holds(m, "on view (dimension 2, others here: yes)")) << m;
+    EXPECT_TRUE(holds(m, "sum to 3/4, not 1")) << m;
   }
-  try {
-    bad->distribution(View{2, false, std::nullopt});
-    FAIL() << "no failure";
-  } catch (const AlgorithmFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("raised KeyError: 'lonely'"), std::string::npos) << e.what();
+  {
+    const std::string m = message_of<AlgorithmFailure>([&] { bad->distribution(View{2, false, std::nullopt}); });
+    EXPECT_TRUE(holds(m, "raised KeyError: 'lonely'")) << m;
   }
 }
 
@@ -159,11 +171,9 @@ class Finite:
   // Another --max-outcomes is another answer, not the cached one.
   EXPECT_EQ(geometric->distribution(View{1, true, std::nullopt}, Expansion{3}).outcomes.size(), 3u);
   const auto finite = make_algorithm(AlgorithmSpec{"python:" + file + ":Finite", {}, 2});
-  try {
-    finite->distribution(View{1, true, std::nullopt});
-    FAIL() << "a residual without infinite = True was accepted";
-  } catch (const AlgorithmFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("needs `infinite = True`"), std::string::npos) << e.what();
+  {
+    const std::string m = message_of<AlgorithmFailure>([&] { finite->distribution(View{1, true, std::nullopt}); });
+    EXPECT_TRUE(holds(m, "needs `infinite = True`")) << m;
   }
 }
 
@@ -180,11 +190,9 @@ class NoMethod:
   EXPECT_THROW(find_algorithm("python:" + file + ":NoDimension"), InputError);
   EXPECT_THROW(find_algorithm("python:" + file + ":NoMethod"), InputError);
   const std::string broken = rule_file("broken.py", "def broken(:\n");
-  try {
-    find_algorithm("python:" + broken + ":X");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("SyntaxError"), std::string::npos) << e.what();
+  {
+    const std::string m = message_of<InputError>([&] { find_algorithm("python:" + broken + ":X"); });
+    EXPECT_TRUE(holds(m, "SyntaxError")) << m;
   }
 }
 
@@ -193,11 +201,10 @@ TEST_F(PythonRule, AChangedFileIsRefused) {
   const AlgorithmEntry before = find_algorithm("python:" + file + ":Half");
   const std::string sha = *before.parameters.back().default_value;
   std::ofstream(file, std::ios::app) << "# an edit\n";
-  try {
-    make_algorithm(AlgorithmSpec{"python:" + file + ":Half", {{"file-sha256", sha}}, 3});
-    FAIL() << "the changed file was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("has changed"), std::string::npos) << e.what();
+  {
+    const std::string m = message_of<InputError>(
+        [&] { make_algorithm(AlgorithmSpec{"python:" + file + ":Half", {{"file-sha256", sha}}, 3}); });
+    EXPECT_TRUE(holds(m, "has changed")) << m;
   }
   // Without a recorded digest the file is taken as it is now.
   EXPECT_NE(make_algorithm(AlgorithmSpec{"python:" + file + ":Half", {}, 3})->spec().params.at("file-sha256"), sha);
