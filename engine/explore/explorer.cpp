@@ -286,7 +286,25 @@ std::optional<StateId> Explorer::id_of(const std::string& enc) {
   return insert_state(enc, encoded_collision(enc, robots_, decoded_));
 }
 
-StateId Explorer::insert_state(std::string_view enc, bool collision) {
+void Explorer::project_store(std::size_t states, std::size_t bytes) {
+  // As admit_growth() does for the graph's vectors: once the store's arena
+  // is large, it and the offsets are given the capacity the search is
+  // projected to need (from --max-states and the bytes per state so far,
+  // with a quarter more), so that they are never copied again -- a copy
+  // that the commit of a parallel batch would make while the other
+  // threads wait.  The part not written is address space only.  When the
+  // address space is refused, they double as before.
+  const std::size_t n = store_.size();
+  if (n == 0 || store_.encoding_bytes() + bytes < kLargeVector) return;
+  if (store_.has_space(states, bytes)) return;
+  const double cap = static_cast<double>(std::min<std::size_t>(limits_.max_states, kMaxGraphOffset));
+  const double per = static_cast<double>(store_.encoding_bytes() + bytes) / static_cast<double>(n + states);
+  const double more_states = std::max(0.0, cap * 1.25 + 1024 - static_cast<double>(n));
+  store_.reserve_space(static_cast<std::size_t>(more_states), static_cast<std::size_t>(per * more_states));
+}
+
+StateId Explorer::insert_state(std::string_view enc, bool collision, const StateStore::Hint* hint) {
+  project_store(1, enc.size());
   if (const std::size_t grow = store_.insert_growth(enc.size())) monitor_->admit(grow);
   admit_growth(level_begin_, 1);
   admit_growth(graph_.collision, 1, true);
@@ -296,7 +314,7 @@ StateId Explorer::insert_state(std::string_view enc, bool collision) {
   // stopped never allocates.
   reserve_growth(graph_.explored, store_.size() + 1);
   reserve_growth(graph_.action_begin, store_.size() + 2);
-  const auto [id, inserted] = store_.insert(enc);
+  const auto [id, inserted] = hint != nullptr ? store_.insert(enc, *hint) : store_.insert(enc);
   if (inserted) {
     add_depth(id);
     graph_.collision.push_back(collision);
@@ -312,6 +330,8 @@ Explorer::Mark Explorer::mark() const {
 }
 
 void Explorer::rollback(const Mark& m) {
+  // The workers of a batch in flight read the store that this shrinks.
+  cancel_batch();
   store_.truncate(m.states);
   while (level_begin_.back() >= m.states) level_begin_.pop_back();
   graph_.collision.resize(m.states);
@@ -394,32 +414,52 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
   return std::nullopt;
 }
 
-std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& probe) {
-  // The batch: stored states only (the store is frozen while the workers
-  // read it), ending at the next probe (which must see exactly the states a
+StateId Explorer::batch_end(StateId first, const Probe& probe) const {
+  // The batch: stored states only (the workers read them while the store
+  // grows), ending at the next probe (which must see exactly the states a
   // one-thread search has expanded then) and before the first state at the
-  // depth limit (depths never decrease along the ids).
+  // depth limit (depths never decrease along the ids; a depth not reached
+  // by any stored state yet starts after them all).
   const std::size_t per_batch = 1024 * parallel_.threads;
-  StateId last = static_cast<StateId>(std::min<std::size_t>(store_.size(), cursor_ + per_batch));
-  if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, cursor_ + 1)));
+  StateId last = static_cast<StateId>(std::min<std::size_t>(store_.size(), first + per_batch));
+  if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, first + 1)));
   if (limits_.max_depth < level_begin_.size()) last = std::min(last, level_begin_[limits_.max_depth]);
-  // A small frontier (the first levels, a thin search) is not worth waking
-  // the threads for.
-  if (last - cursor_ < 8 * parallel_.threads || cursor_ < sequential_until_) return expand_next(goal);
-  if (!pool_) pool_ = std::make_unique<ParallelExpander>(generator_, robots_, parallel_.threads);
+  return std::max(last, first);
+}
+
+std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& probe) {
+  const ParallelExpander::Goal* with_goal = goal ? &goal : nullptr;
+  // The batch at the cursor is usually in flight already: it was started
+  // while the one before it was committed.
+  if (!pool_ || !pool_->in_flight() || pool_->flight_first() != cursor_) {
+    cancel_batch();
+    const StateId last = batch_end(cursor_, probe);
+    // A small frontier (the first levels, a thin search) is not worth
+    // waking the threads for.
+    if (last - cursor_ < 8 * parallel_.threads || cursor_ < sequential_until_) return expand_next(goal);
+    if (!pool_) pool_ = std::make_unique<ParallelExpander>(generator_, robots_, parallel_.threads);
+    pool_->start(store_, cursor_, last, *monitor_, with_goal);
+  }
   try {
-    if (auto stop = pool_->expand(store_, cursor_, last, *monitor_, goal ? &goal : nullptr)) return stop;
+    const std::optional<StopReason> stop = pool_->finish();
+    // No worker reads a table detached for this batch any more.
+    store_.drop_detached();
+    if (stop) return stop;
   } catch (const std::bad_alloc&) {
     // A worker's buffers are its own; nothing of the graph was touched.
+    store_.drop_detached();
     return StopReason::memory_limit;
   } catch (const AlgorithmFailure&) {
+    store_.drop_detached();
     // The algorithm failed on some state of the batch.  One thread then
     // expands the batch, so that the search stops at the first such state
     // in id order, with the graph of a one-thread search, and without
     // asking a slow rule again for every state before it.
-    sequential_until_ = last;
+    sequential_until_ = pool_->last();
     return expand_next(goal);
   }
+  const StateId last = pool_->last();
+  start_next_batch(last, probe, with_goal);
   prefetch_end_ = last;
   while (cursor_ < last) {
     bool fallback = false;
@@ -429,9 +469,44 @@ std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& 
   return std::nullopt;
 }
 
+void Explorer::start_next_batch(StateId first, const Probe& probe, const ParallelExpander::Goal* goal) {
+  // The next batch is expanded while this one is committed, so that the
+  // commit, which runs on one thread, is off the critical path.  Its
+  // workers look up the store while the commit adds to it; that is safe
+  // once the store has room for everything the commit can add, which
+  // find_shared() relies on.  A batch that cannot be started (too small,
+  // after a failed one, or without room) is simply started later, after
+  // the commit: the outcome is the same.
+  const StateId last = batch_end(first, probe);
+  if (last - first < 8 * parallel_.threads || first < sequential_until_) return;
+  const auto [states, bytes] = pool_->created();
+  const std::size_t room = std::min(states, limits_.max_states - std::min(limits_.max_states, store_.size()));
+  project_store(room, bytes);
+  if (!monitor_->fits(store_.reserve_growth(room, bytes))) return;
+  if (!store_.reserve_space(room, bytes)) return;
+  // A table that must grow is rebuilt while the workers read the old one,
+  // which they then do for this batch: they do not see the states the
+  // commit stores meanwhile, and give those provisional ids instead.
+  const bool detached = store_.detach_table(room);
+  pool_->start(store_, first, last, *monitor_, goal);
+  if (!detached) return;
+  try {
+    store_.rebuild_table();
+  } catch (const std::bad_alloc&) {
+    // The commit grows the table itself then, as memory allows.
+    pool_->cancel();
+    store_.reattach_table();
+  }
+}
+
+void Explorer::cancel_batch() {
+  if (pool_) pool_->cancel();
+  store_.drop_detached();
+}
+
 std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallback) {
   const BatchState& st = pool_->state(cursor_);
-  ParallelExpander::Worker& wk = pool_->worker(st.worker);
+  ParallelExpander::Buffers& wk = pool_->buffers(st.worker);
   const Mark before = mark();
   try {
     monitor_->poll();
@@ -444,9 +519,9 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
     // a few ahead are fetched now, so that its lookups find them there.
     if (cursor_ + kPrefetchAhead < prefetch_end_) {
       const BatchState& ahead = pool_->state(cursor_ + kPrefetchAhead);
-      const ParallelExpander::Worker& wa = pool_->worker(ahead.worker);
+      const ParallelExpander::Buffers& wa = pool_->buffers(ahead.worker);
       for (std::size_t i = ahead.created_begin; i < ahead.created_end; ++i) {
-        store_.prefetch(wa.created.encoding(static_cast<StateId>(i)));
+        store_.prefetch(wa.created.encoding(static_cast<StateId>(i)), wa.created_hint[i]);
       }
     }
     wk.resolved.resize(st.created_end, ParallelExpander::kProvisional);
@@ -466,7 +541,7 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
       }
       // One probe of the store finds the encoding (a state before this one
       // in the batch stored it) or stores it.
-      wk.resolved[i] = insert_state(enc, wk.created_collision[i]);
+      wk.resolved[i] = insert_state(enc, wk.created_collision[i], &wk.created_hint[i]);
     }
     stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_of(cursor_));
     for (std::size_t a = st.action_begin; a < st.action_end; ++a) commit_action(wk, wk.actions[a]);
@@ -490,7 +565,7 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
   return std::nullopt;
 }
 
-std::uint32_t Explorer::global_value(ParallelExpander::Worker& w, std::uint32_t local) {
+std::uint32_t Explorer::global_value(ParallelExpander::Buffers& w, std::uint32_t local) {
   // Asked in the order record() asks value_id(), so the graph's table lists
   // the values in the order of a one-thread search.
   std::uint32_t& g = w.global_value[local];
@@ -498,7 +573,7 @@ std::uint32_t Explorer::global_value(ParallelExpander::Worker& w, std::uint32_t 
   return g;
 }
 
-void Explorer::commit_action(ParallelExpander::Worker& w, const BatchAction& a) {
+void Explorer::commit_action(ParallelExpander::Buffers& w, const BatchAction& a) {
   admit_action(a.count);
   for (std::uint64_t t = a.target_begin; t < a.target_begin + a.count; ++t) {
     StateId id = w.targets[t];
@@ -508,8 +583,14 @@ void Explorer::commit_action(ParallelExpander::Worker& w, const BatchAction& a) 
     if (graph_.robot_symmetry) graph_.target_permutation.push_back(permutation_id(w.positions.data() + t * robots_));
   }
   graph_.actions.push_back(ActionInfo{a.robot, a.compute, a.escape});
-  const std::uint32_t escape_id = a.escape ? global_value(w, a.escape_value) : 0;
-  graph_.action_values.push_back(pair_id({escape_id, global_value(w, a.coins_value)}));
+  // A pair met before has its two values in the graph's table already, so
+  // skipping them keeps the table's order that of one thread.
+  std::uint32_t& pair = w.global_pair[a.pair];
+  if (pair == ParallelExpander::kNoValue) {
+    const std::uint32_t escape_id = a.escape ? global_value(w, a.escape_value) : 0;
+    pair = pair_id({escape_id, global_value(w, a.coins_value)});
+  }
+  graph_.action_values.push_back(pair);
   graph_.target_begin.push_back(static_cast<GraphOffset>(graph_.targets.size()));
   stats_.transitions += a.outcomes;
   if (a.truncated) ++stats_.truncated_actions;
@@ -585,6 +666,12 @@ void Explorer::run(const Goal& goal, const Probe& probe) {
   // distributions, the probe's analysis -- and a limit becomes the
   // search's stop.
   const StopScope scope(monitor_);
+  // A batch in flight reads the store and the monitor: it ends with the
+  // run, however the run ends (an exception included).
+  struct CancelBatch {
+    Explorer& e;
+    ~CancelBatch() { e.cancel_batch(); }
+  } const cancel_at_exit{*this};
   monitor_->progress_start(stats_.transitions);
   std::optional<StopReason> stop;
   while (!stop) {
@@ -605,6 +692,8 @@ void Explorer::run(const Goal& goal, const Probe& probe) {
       stop = expand_next(goal);
     }
   }
+  // A batch started for later is not needed any more.
+  cancel_batch();
   // The analysis after the search gets the memory the reserve kept for
   // it, and what the scratch held.
   monitor_->set_reserve(0);

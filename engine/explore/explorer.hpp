@@ -160,16 +160,26 @@ private:
   /// nothing when the store is full (Storm's state-to-id callback).
   std::optional<StateId> id_of(const std::string& encoding);
   /// The id of a successor's encoding, stored at the next depth when new
-  /// (admitting the memory first).  Precondition: the store is not full.
-  StateId insert_state(std::string_view encoding, bool collision);
+  /// (admitting the memory first), probing from `hint` when given.
+  /// Precondition: the store is not full.
+  StateId insert_state(std::string_view encoding, bool collision, const StateStore::Hint* hint = nullptr);
   /// Expands the state at the cursor and records its actions: the stop it
   /// ends with (a limit, rolled back; the goal), nothing otherwise.
   std::optional<StopReason> expand_next(const Goal& goal);
   /// Expands the states from the cursor on, up to the next probe, the depth
   /// limit or the batch size, on all threads, then commits them in id order
-  /// (or expands the first only, when the frontier is small): the stop it
-  /// ends with, nothing otherwise.
+  /// while the next batch is expanded (or expands the first only, when the
+  /// frontier is small): the stop it ends with, nothing otherwise.
   std::optional<StopReason> expand_batch(const Goal& goal, const Probe& probe);
+  /// The end of a batch that starts at stored state `first`.
+  StateId batch_end(StateId first, const Probe& probe) const;
+  /// Starts the batch after the current one (from `first`) on the helper
+  /// threads, when it is large enough and the store has room for what the
+  /// current batch's commit adds.
+  void start_next_batch(StateId first, const Probe& probe, const ParallelExpander::Goal* goal);
+  /// Stops and discards a batch in flight, if any (before the store
+  /// changes otherwise than by a commit).
+  void cancel_batch();
   /// Commits the batch's state at the cursor: resolves its new successors,
   /// records its actions.  `fallback` is set when the store fills up in
   /// this state: it is then rolled back and expanded again by expand_next(),
@@ -177,9 +187,9 @@ private:
   /// batch ends.
   std::optional<StopReason> commit_state(const Goal& goal, bool& fallback);
   /// Appends one action of a worker's batch to the graph and the statistics.
-  void commit_action(ParallelExpander::Worker& w, const BatchAction& a);
+  void commit_action(ParallelExpander::Buffers& w, const BatchAction& a);
   /// The graph's value id of worker `w`'s local value `local`.
-  std::uint32_t global_value(ParallelExpander::Worker& w, std::uint32_t local);
+  std::uint32_t global_value(ParallelExpander::Buffers& w, std::uint32_t local);
   /// Runs the probe on the graph so far: the stop it ends with, if any.
   std::optional<StopReason> run_probe(const Probe& probe);
   /// Checkpoint, progress line and analysis reserve, between two states.
@@ -202,6 +212,10 @@ private:
   /// deeper than the cursor's.
   std::size_t depth_of(StateId id) const;
   void add_depth(StateId id);
+  /// Gives the store's arena and offsets their projected final capacity
+  /// when they are large and must grow for `states` states of `bytes`
+  /// bytes (see the .cpp).
+  void project_store(std::size_t states, std::size_t bytes);
   /// Memory the analysis of the graph will need (kept free by the monitor).
   std::size_t analysis_reserve() const;
   /// Admits the memory of one more action with `targets` targets; throws

@@ -34,9 +34,30 @@ public:
   /// `Eq`: bool(std::uint32_t id).  Cost: O(probe length) calls of `eq`.
   template <class Eq>
   std::size_t probe(std::uint64_t hash, Eq eq) const {
+    return probe_at(hash & (slots_.size() - 1), eq);
+  }
+  /// probe() from `slot` on rather than from the home slot of a hash: for a
+  /// key whose probe is known to have passed the slots before `slot`
+  /// without meeting it (ids are never moved while none is erased and the
+  /// table does not grow).
+  template <class Eq>
+  std::size_t probe_at(std::size_t slot, Eq eq) const {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = slot & mask;; i = (i + 1) & mask) {
+      const std::uint32_t id = slots_[i];
+      if (id == kEmpty || eq(id)) return i;
+    }
+  }
+
+  /// probe() for a reader on another thread than the one that calls
+  /// set(): each slot is read with acquire order, so the key of an id it
+  /// sees is seen whole.  Precondition: the table does not grow (and no id
+  /// is erased) meanwhile.
+  template <class Eq>
+  std::size_t probe_shared(std::uint64_t hash, Eq eq) const {
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-      const std::uint32_t id = slots_[i];
+      const std::uint32_t id = __atomic_load_n(&slots_[i], __ATOMIC_ACQUIRE);
       if (id == kEmpty || eq(id)) return i;
     }
   }
@@ -45,20 +66,28 @@ public:
   /// soon after then does not wait for memory).  Cost: O(1), no effect on
   /// the contents.
   void prefetch(std::uint64_t hash) const { __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]); }
+  /// The same for a slot.
+  void prefetch_slot(std::size_t slot) const { __builtin_prefetch(&slots_[slot & (slots_.size() - 1)]); }
 
   /// The id at `slot` (kEmpty when empty).
   std::uint32_t at(std::size_t slot) const { return slots_[slot]; }
-  /// Puts `id` into the empty slot that probe() returned.
+  /// at() with acquire order, after a probe_shared().
+  std::uint32_t at_shared(std::size_t slot) const { return __atomic_load_n(&slots_[slot], __ATOMIC_ACQUIRE); }
+  /// Puts `id` into the empty slot that probe() returned, with release
+  /// order: a probe_shared() on another thread that sees `id` also sees
+  /// what the caller wrote of its key before.  (A plain store on x86.)
   void set(std::size_t slot, std::uint32_t id) {
     assert(slots_[slot] == kEmpty);
-    slots_[slot] = id;
+    __atomic_store_n(&slots_[slot], id, __ATOMIC_RELEASE);
   }
 
-  /// Doubles the table and re-inserts the ids 0 .. count-1; `hash_of(id)`
-  /// gives an id's hash.  Cost: O(count).
+  /// Doubles the table (or makes it `slots` slots, a larger power of two)
+  /// and re-inserts the ids 0 .. count-1; `hash_of(id)` gives an id's
+  /// hash.  Cost: O(count + slots).
   template <class HashOf>
-  void grow(std::uint32_t count, HashOf hash_of) {
-    slots_.assign(2 * slots_.size(), kEmpty);
+  void grow(std::uint32_t count, HashOf hash_of, std::size_t slots = 0) {
+    assert(slots == 0 || (slots > slots_.size() && (slots & (slots - 1)) == 0));
+    slots_.assign(slots != 0 ? slots : 2 * slots_.size(), kEmpty);
     const std::size_t mask = slots_.size() - 1;
     for (std::uint32_t id = 0; id < count; ++id) {
       std::size_t i = hash_of(id) & mask;

@@ -3,6 +3,7 @@
 #include "engine/io/monitor.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <new>
 
 namespace ascat {
@@ -17,7 +18,7 @@ constexpr StateId kChunk = 16;
 
 std::size_t hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-std::uint32_t ParallelExpander::Worker::local_value(const Rational& v) {
+std::uint32_t ParallelExpander::Buffers::local_value(const Rational& v) {
   // Few distinct values exist; looked up before inserting so that a value
   // met again is not copied.
   if (const auto it = value_ids.find(v); it != value_ids.end()) return it->second;
@@ -28,16 +29,48 @@ std::uint32_t ParallelExpander::Worker::local_value(const Rational& v) {
   return id;
 }
 
+std::uint32_t ParallelExpander::Buffers::local_pair(bool escape, std::uint32_t escape_value, std::uint32_t coins_value) {
+  // Nearly every action escapes nothing: those pairs are found by index.
+  if (!escape) {
+    if (coins_value >= plain_pairs.size()) plain_pairs.resize(coins_value + 1, kNoValue);
+    std::uint32_t& id = plain_pairs[coins_value];
+    if (id == kNoValue) {
+      id = static_cast<std::uint32_t>(global_pair.size());
+      global_pair.push_back(kNoValue);
+    }
+    return id;
+  }
+  const std::uint64_t key = (std::uint64_t{escape ? escape_value + 1 : 0} << 32) | coins_value;
+  const auto [it, inserted] = pair_ids.emplace(key, static_cast<std::uint32_t>(global_pair.size()));
+  if (inserted) global_pair.push_back(kNoValue);
+  return it->second;
+}
+
+void ParallelExpander::Buffers::clear_batch() {
+  actions.clear();
+  targets.clear();
+  target_values.clear();
+  positions.clear();
+  created.clear();
+  created_collision.clear();
+  created_hint.clear();
+  resolved.clear();
+}
+
 ParallelExpander::ParallelExpander(const NextStateGenerator& g, std::size_t robots, std::size_t threads)
     : generator_(g), robots_(robots) {
   for (std::size_t i = 0; i < threads; ++i) workers_.push_back(std::make_unique<Worker>());
-  stops_.resize(threads);
-  errors_.resize(threads);
+  for (Batch& b : batches_) {
+    for (std::size_t i = 0; i < threads; ++i) b.buffers.push_back(std::make_unique<Buffers>());
+    b.stops.resize(threads);
+    b.errors.resize(threads);
+  }
   // The caller's thread is worker 0; the others wait for batches.
   for (std::size_t i = 1; i < threads; ++i) threads_.emplace_back([this, i] { thread_main(i); });
 }
 
 ParallelExpander::~ParallelExpander() {
+  cancel();
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     quit_ = true;
@@ -49,13 +82,15 @@ ParallelExpander::~ParallelExpander() {
 void ParallelExpander::thread_main(std::size_t w) {
   std::size_t seen = 0;
   for (;;) {
+    std::size_t batch = 0;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return quit_ || generation_ != seen; });
       if (quit_) return;
       seen = generation_;
+      batch = flight_;
     }
-    run_worker(w);
+    run_worker(w, batches_[batch]);
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       --running_;
@@ -64,158 +99,215 @@ void ParallelExpander::thread_main(std::size_t w) {
   }
 }
 
-void ParallelExpander::run_worker(std::size_t w) {
+void ParallelExpander::run_worker(std::size_t w, Batch& b) {
   Worker& wk = *workers_[w];
+  Buffers& out = *b.buffers[w];
   // The monitor's poll, check and admit read atomics only, so every worker
   // polls it directly: a limit is seen by each within its next poll.
-  const StopScope scope(monitor_);
+  const StopScope scope(b.monitor);
   try {
-    while (!abort_.load(std::memory_order_relaxed)) {
+    while (!b.abort.load(std::memory_order_relaxed)) {
       // Chunks are taken in increasing order, so each worker meets its
       // states in id order: an encoding a worker creates first in state s
       // does not occur in any state before s of the batch (see resolve in
       // the explorer).
-      const StateId begin = next_.fetch_add(kChunk, std::memory_order_relaxed);
-      if (begin >= last_) break;
-      const StateId end = std::min<StateId>(begin + kChunk, last_);
-      for (StateId s = begin; s < end && !abort_.load(std::memory_order_relaxed); ++s) expand_one(wk, w, s);
+      const StateId begin = b.next.fetch_add(kChunk, std::memory_order_relaxed);
+      if (begin >= b.last) break;
+      const StateId end = std::min<StateId>(begin + kChunk, b.last);
+      for (StateId s = begin; s < end && !b.abort.load(std::memory_order_relaxed); ++s) expand_one(wk, out, b, w, s);
     }
   } catch (const LimitReached& e) {
-    stops_[w] = e.reason();
-    abort_.store(true);
+    b.stops[w] = e.reason();
+    b.abort.store(true);
   } catch (const std::bad_alloc&) {
-    stops_[w] = StopReason::memory_limit;
-    abort_.store(true);
+    b.stops[w] = StopReason::memory_limit;
+    b.abort.store(true);
   } catch (...) {
-    errors_[w] = std::current_exception();
-    abort_.store(true);
+    b.errors[w] = std::current_exception();
+    b.abort.store(true);
   }
 }
 
-void ParallelExpander::expand_one(Worker& wk, std::size_t w, StateId s) {
-  BatchState& st = states_[s - first_];
+void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_t w, StateId s) {
+  BatchState& st = b.states[s - b.first];
   st.worker = static_cast<std::uint32_t>(w);
-  st.action_begin = wk.actions.size();
-  st.created_begin = wk.created.size();
+  st.action_begin = out.actions.size();
+  st.created_begin = out.created.size();
   const std::size_t integer_before = wk.work.integer_states, fallbacks_before = wk.work.exact_fallbacks;
-  IntegerConfiguration& scratch = wk.work_scratch;
-  const IdOf id_of = [&](const std::string& e) -> std::optional<StateId> {
+  const StateStore& store = *b.store;
+  // One pointer captured, so that the std::function holds the lambda
+  // without allocating (it is built once per state).
+  struct Lookup {
+    const StateStore& store;
+    Buffers& out;
+    IntegerConfiguration& scratch;
+    std::size_t robots;
+  } lookup{store, out, wk.work_scratch, robots_};
+  const IdOf id_of = [l = &lookup](const std::string& e) -> std::optional<StateId> {
     poll_stop();
-    if (const auto id = store_->find(e)) return id;
-    const auto [local, inserted] = wk.created.insert(e);
-    if (inserted) wk.created_collision.push_back(encoded_collision(e, robots_, scratch));
+    // The explorer may be committing the batch before this one: a state it
+    // stores meanwhile is found or not, and the commit gives the same id
+    // either way.
+    StateStore::Hint hint;
+    if (const auto id = l->store.find_shared(e, &hint)) return id;
+    const auto [local, inserted] = l->out.created.insert(e);
+    if (inserted) {
+      l->out.created_collision.push_back(encoded_collision(e, l->robots, l->scratch));
+      l->out.created_hint.push_back(hint);
+    }
     return kProvisional | local;
   };
   const Configuration* parent = nullptr;
   Configuration exact_parent;
-  const bool with_goal = goal_ != nullptr && *goal_;
-  generator_.expand(store_->encoding(s), robots_, id_of, with_goal, wk.work, [&](const ActionRecord& a) {
-    BatchAction b;
-    b.robot = static_cast<std::uint16_t>(a.robot);
-    b.compute = a.compute;
-    b.truncated = a.truncated;
-    b.escape = a.truncated;
-    b.outcomes = static_cast<std::uint32_t>(a.count);
-    b.target_begin = wk.targets.size();
+  const bool with_goal = b.goal != nullptr && *b.goal;
+  const auto record = [&](const ActionRecord& a) {
+    BatchAction ba;
+    ba.robot = static_cast<std::uint16_t>(a.robot);
+    ba.compute = a.compute;
+    ba.truncated = a.truncated;
+    ba.escape = a.truncated;
+    ba.outcomes = static_cast<std::uint32_t>(a.count);
+    ba.target_begin = out.targets.size();
     // The escaping mass exactly as the sequential search computes it: the
     // residual plus every dropped successor's probability.
     std::optional<Rational> escape;
     if (a.truncated) escape = *a.residual;
     for (std::size_t i = 0; i < a.count; ++i) {
       if (a.targets[i]) {
-        wk.targets.push_back(*a.targets[i]);
-        if (a.positions != nullptr) wk.positions.insert(wk.positions.end(), a.positions + i * robots_, a.positions + (i + 1) * robots_);
+        out.targets.push_back(*a.targets[i]);
+        if (a.positions != nullptr) out.positions.insert(out.positions.end(), a.positions + i * robots_, a.positions + (i + 1) * robots_);
         // Mapped by the integer path's ids when it has them: comparing
         // rationals in a map costs more than the rest of the successor.
-        wk.target_values.push_back(a.value_table != 0 ? wk.integer_values.get(a.value_table, a.probability_ids[i], [&] {
-          return wk.local_value(*a.probabilities[i]);
+        out.target_values.push_back(a.value_table != 0 ? out.integer_values.get(a.value_table, a.probability_ids[i], [&] {
+          return out.local_value(*a.probabilities[i]);
         })
-                                                      : wk.local_value(*a.probabilities[i]));
+                                                       : out.local_value(*a.probabilities[i]));
       } else {
-        b.escape = true;
+        ba.escape = true;
         if (!escape) escape = Rational(0);
         *escape += *a.probabilities[i];
         ++st.dropped;
       }
     }
-    b.count = static_cast<std::uint32_t>(wk.targets.size() - b.target_begin);
-    if (escape) b.escape_value = wk.local_value(*escape);
+    ba.count = static_cast<std::uint32_t>(out.targets.size() - ba.target_begin);
+    if (escape) ba.escape_value = out.local_value(*escape);
     if (a.value_table != 0) {
-      b.coins_value = wk.integer_values.get(a.value_table, a.coins_id, [&] { return wk.local_value(*a.coins); });
+      ba.coins_value = out.integer_values.get(a.value_table, a.coins_id, [&] { return out.local_value(*a.coins); });
     } else {
-      b.coins_value = wk.local_value(a.coins != nullptr ? *a.coins : Rational(0));
+      ba.coins_value = out.local_value(a.coins != nullptr ? *a.coins : Rational(0));
     }
-    wk.actions.push_back(b);
+    ba.pair = out.local_pair(ba.escape, ba.escape_value, ba.coins_value);
+    out.actions.push_back(ba);
     if (!with_goal || st.goal || a.exact == nullptr) return;
     if (parent == nullptr) {
-      exact_parent = decode_configuration(store_->encoding(s), robots_);
+      exact_parent = decode_configuration(store.encoding(s), robots_);
       parent = &exact_parent;
     }
-    st.goal = (*goal_)(*parent, *a.exact);
-  });
-  st.action_end = wk.actions.size();
-  st.created_end = wk.created.size();
+    st.goal = (*b.goal)(*parent, *a.exact);
+  };
+  // Through a pointer, for the same reason as id_of.
+  generator_.expand(store.encoding(s), robots_, id_of, with_goal, wk.work,
+                    [r = &record](const ActionRecord& a) { (*r)(a); });
+  st.action_end = out.actions.size();
+  st.created_end = out.created.size();
   st.integer = wk.work.integer_states != integer_before;
   st.fallbacks = wk.work.exact_fallbacks - fallbacks_before;
 }
 
-std::optional<StopReason> ParallelExpander::expand(const StateStore& store, StateId first, StateId last,
-                                                   Monitor& monitor, const Goal* goal) {
-  store_ = &store;
-  first_ = first;
-  last_ = last;
-  monitor_ = &monitor;
-  goal_ = goal;
-  states_.assign(last - first, BatchState{});
-  for (auto& wk : workers_) {
-    wk->actions.clear();
-    wk->targets.clear();
-    wk->target_values.clear();
-    wk->positions.clear();
-    wk->created = StateStore();
-    wk->created_collision.clear();
-    wk->resolved.clear();
-  }
-  std::fill(stops_.begin(), stops_.end(), std::nullopt);
-  std::fill(errors_.begin(), errors_.end(), nullptr);
-  next_.store(first);
-  abort_.store(false);
+void ParallelExpander::start(const StateStore& store, StateId first, StateId last, Monitor& monitor,
+                             const Goal* goal) {
+  assert(!in_flight_);
+  // The batch not being committed: the current one's records stay valid.
+  const std::size_t slot = 1 - current_;
+  Batch& b = batches_[slot];
+  b.store = &store;
+  b.first = first;
+  b.last = last;
+  b.monitor = &monitor;
+  b.goal = goal;
+  b.states.assign(last - first, BatchState{});
+  for (auto& out : b.buffers) out->clear_batch();
+  std::fill(b.stops.begin(), b.stops.end(), std::nullopt);
+  std::fill(b.errors.begin(), b.errors.end(), nullptr);
+  b.next.store(first);
+  b.abort.store(false);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
+    flight_ = slot;
     ++generation_;
     running_ = threads_.size();
   }
+  in_flight_ = true;
   wake_.notify_all();
-  run_worker(0);
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return running_ == 0; });
-  }
-  store_ = nullptr;
-  monitor_ = nullptr;
-  for (const std::exception_ptr& e : errors_) {
+}
+
+void ParallelExpander::wait_helpers() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [&] { return running_ == 0; });
+}
+
+std::optional<StopReason> ParallelExpander::finish() {
+  assert(in_flight_);
+  Batch& b = batches_[flight_];
+  run_worker(0, b);
+  wait_helpers();
+  in_flight_ = false;
+  current_ = flight_;
+  b.store = nullptr;
+  b.monitor = nullptr;
+  for (const std::exception_ptr& e : b.errors) {
     if (e) std::rethrow_exception(e);
   }
-  for (const auto& s : stops_) {
+  for (const auto& s : b.stops) {
     if (s) return s;
   }
   return std::nullopt;
 }
 
+void ParallelExpander::cancel() {
+  if (!in_flight_) return;
+  Batch& b = batches_[flight_];
+  b.abort.store(true);
+  wait_helpers();
+  in_flight_ = false;
+  b.store = nullptr;
+  b.monitor = nullptr;
+}
+
+std::pair<std::size_t, std::size_t> ParallelExpander::created() const {
+  std::pair<std::size_t, std::size_t> n{0, 0};
+  for (const auto& out : batches_[current_].buffers) {
+    n.first += out->created.size();
+    n.second += out->created.encoding_bytes();
+  }
+  return n;
+}
+
 void ParallelExpander::forget_value_ids() {
-  for (auto& wk : workers_) std::fill(wk->global_value.begin(), wk->global_value.end(), kNoValue);
+  assert(!in_flight_);
+  for (Batch& b : batches_) {
+    for (auto& out : b.buffers) {
+      std::fill(out->global_value.begin(), out->global_value.end(), kNoValue);
+      std::fill(out->global_pair.begin(), out->global_pair.end(), kNoValue);
+    }
+  }
 }
 
 void ParallelExpander::release() {
-  for (auto& wk : workers_) {
-    wk->work.release();
-    wk->actions = {};
-    wk->targets = {};
-    wk->target_values = {};
-    wk->positions = {};
-    wk->created = StateStore();
-    wk->created_collision = {};
-    wk->resolved = {};
+  assert(!in_flight_);
+  for (auto& wk : workers_) wk->work.release();
+  for (Batch& b : batches_) {
+    b.states = {};
+    for (auto& out : b.buffers) {
+      out->actions = {};
+      out->targets = {};
+      out->target_values = {};
+      out->positions = {};
+      out->created = StateStore();
+      out->created_collision = {};
+      out->created_hint = {};
+      out->resolved = {};
+    }
   }
 }
 

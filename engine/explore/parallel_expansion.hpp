@@ -1,13 +1,15 @@
 #pragma once
 /// \file parallel_expansion.hpp
 /// The parallel half of the explorer: several workers expand a batch of
-/// stored states at once, against a store that nobody changes meanwhile.
+/// stored states at once, against a store that meanwhile only grows, into
+/// room made for it beforehand.
 /// A successor already stored gets its id; one not yet stored gets a
 /// provisional id, one per distinct encoding and worker, which the explorer
 /// resolves afterwards, state by state in id order, exactly as a sequential
 /// search numbers new states (docs/explorer.md, "Parallel search").  The
 /// workers write what they found into flat per-worker buffers; nothing of
-/// the game graph or the store is touched here.
+/// the game graph or the store is touched here.  A batch runs in the
+/// background while the explorer commits the one before it.
 
 #include "engine/explore/next_state_generator.hpp"
 #include "engine/explore/state_store.hpp"
@@ -23,6 +25,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 namespace ascat {
@@ -49,6 +52,7 @@ struct BatchAction {
   std::uint32_t count = 0;     ///< targets kept (the outcomes not dropped)
   std::uint32_t escape_value = 0;  ///< local value id of the escaping mass (when `escape`)
   std::uint32_t coins_value = 0;   ///< local value id of the expected coins
+  std::uint32_t pair = 0;          ///< local id of the pair (escape, coins)
   std::uint64_t target_begin = 0;
 };
 
@@ -68,80 +72,126 @@ public:
   /// Tags a provisional id (its low bits: the index in the worker's
   /// `created` store); the explorer keeps real ids below it.
   static constexpr StateId kProvisional = 0x80000000u;
+  static constexpr std::uint32_t kNoValue = 0xffffffffu;
 
   using Goal = std::function<bool(const Configuration&, const ExpandedAction&)>;
 
   /// Precondition: threads >= 2; `g` outlives this object.
   ParallelExpander(const NextStateGenerator& g, std::size_t robots, std::size_t threads);
+  /// Cancels a batch in flight, then joins the threads.
   ~ParallelExpander();
   ParallelExpander(const ParallelExpander&) = delete;
   ParallelExpander& operator=(const ParallelExpander&) = delete;
 
-  /// Expands the stored states [first, last) of `store` (read only until
-  /// this returns) on all threads, the caller's included, each thread with
-  /// its own Workspace, under `monitor` (installed as each thread's
-  /// StopSignal).  A limit reached in any worker stops all of them and is
-  /// returned: the batch is then void.  Another exception of a worker is
-  /// re-thrown here.  `goal` (optional) is evaluated as the sequential
-  /// search does, on the exact path.  Cost: the expansions, divided among
-  /// the threads, plus one wake-up of each.
-  std::optional<StopReason> expand(const StateStore& store, StateId first, StateId last, Monitor& monitor,
-                                   const Goal* goal);
+  /// Starts expanding the stored states [first, last) of `store` on the
+  /// helper threads and returns at once; finish() joins it.  While the
+  /// batch is in flight the workers call `store.find_shared()`, so the
+  /// caller may only add states to `store` that its reserve() made room
+  /// for, and must cancel() before anything else changes it.  `monitor` is
+  /// installed as each worker's StopSignal; `goal` (optional) is evaluated
+  /// as the sequential search does, on the exact path.  Precondition: no
+  /// batch in flight.  Cost: one wake-up of each helper.
+  void start(const StateStore& store, StateId first, StateId last, Monitor& monitor, const Goal* goal);
+  /// Whether a batch is in flight, and its first state.
+  bool in_flight() const { return in_flight_; }
+  StateId flight_first() const { return batches_[flight_].first; }
+  /// Expands what is left of the batch in flight on the caller's thread
+  /// too, waits for the helpers, and makes it the current batch, whose
+  /// records state() and buffers() then give.  A limit reached in any
+  /// worker stops all of them and is returned: the batch is then void.
+  /// Another exception of a worker is re-thrown here.  Precondition: a
+  /// batch in flight.  Cost: the rest of its expansions, divided among the
+  /// threads.
+  std::optional<StopReason> finish();
+  /// Stops the batch in flight, if any, and waits for its workers; the
+  /// current batch stays as it was.  Cost: at most one state per worker.
+  void cancel();
 
-  /// What the worker that expanded `s` recorded (s in the last batch).
-  const BatchState& state(StateId s) const { return states_[s - first_]; }
-
-  /// One worker's buffers, read by the explorer while it commits a batch.
-  struct Worker {
-    Workspace work;
-    IntegerConfiguration work_scratch;  ///< of the collision test of a created encoding
+  /// What one thread recorded while it expanded a batch.  A thread has two
+  /// sets, used by alternate batches, so that the explorer commits one
+  /// batch from one set while the next batch is written into the other.
+  struct Buffers {
     std::vector<BatchAction> actions;
     std::vector<StateId> targets;              ///< real or provisional ids of the kept targets
     std::vector<std::uint32_t> target_values;  ///< local value ids
     /// With robot symmetry: `robots` positions per kept target (as
     /// ActionRecord::positions); empty without.
     std::vector<std::uint16_t> positions;
-    StateStore created;                        ///< encodings not stored at the batch's start
+    StateStore created;                        ///< encodings not found in the store
     std::vector<bool> created_collision;       ///< per created encoding
+    std::vector<StateStore::Hint> created_hint;  ///< per created encoding: where its lookup ended
     std::vector<StateId> resolved;             ///< per created encoding: its real id (set by the explorer)
-    /// The exact values this worker met, kept across batches, and their
-    /// ids in the game graph's table (kNoValue until the explorer asks).
+    /// The exact values met in the batches of this set, kept across
+    /// batches, and their ids in the game graph's table (kNoValue until the
+    /// explorer asks).
     std::vector<Rational> values;
     std::map<Rational, std::uint32_t> value_ids;
     std::vector<std::uint32_t> global_value;
     ValueIdCache integer_values;  ///< the integer path's value ids -> local ids
+    /// The same for the pairs (escape, coins) of local values: an action's
+    /// pair is looked up here, by a worker, so that the commit reads the
+    /// graph's pair id from `global_pair` instead of searching a map.
+    std::unordered_map<std::uint64_t, std::uint32_t> pair_ids;
+    std::vector<std::uint32_t> plain_pairs;  ///< by coins value, for the pairs that escape nothing
+    std::vector<std::uint32_t> global_pair;
     std::uint32_t local_value(const Rational& v);
+    std::uint32_t local_pair(bool escape, std::uint32_t escape_value, std::uint32_t coins_value);
+    void clear_batch();
   };
-  static constexpr std::uint32_t kNoValue = 0xffffffffu;
-  Worker& worker(std::size_t i) { return *workers_[i]; }
+
+  /// The first and the end of the current batch.
+  StateId first() const { return batches_[current_].first; }
+  StateId last() const { return batches_[current_].last; }
+  /// What the worker that expanded `s` recorded (s in the current batch).
+  const BatchState& state(StateId s) const { return batches_[current_].states[s - batches_[current_].first]; }
+  /// Worker `i`'s records of the current batch.
+  Buffers& buffers(std::size_t i) { return *batches_[current_].buffers[i]; }
+  /// The number of encodings and of their bytes that the current batch's
+  /// workers did not find in the store: at most what committing it adds.
+  std::pair<std::size_t, std::size_t> created() const;
   std::size_t threads() const { return workers_.size(); }
 
   /// Forgets every worker's mapping of local values to the graph's ids (the
-  /// graph's table was rolled back).
+  /// graph's table was rolled back).  Precondition: no batch in flight.
   void forget_value_ids();
   /// Frees the workers' scratch and buffers (after a stop); keeps threads.
+  /// Precondition: no batch in flight.
   void release();
 
 private:
-  void run_worker(std::size_t w);
-  void expand_one(Worker& wk, std::size_t w, StateId s);
+  /// One thread's scratch, shared by its batches.
+  struct Worker {
+    Workspace work;
+    IntegerConfiguration work_scratch;  ///< of the collision test of a created encoding
+  };
+  /// A batch: its states, what each thread recorded of it, its stops.
+  struct Batch {
+    const StateStore* store = nullptr;
+    StateId first = 0, last = 0;
+    Monitor* monitor = nullptr;
+    const Goal* goal = nullptr;
+    std::vector<BatchState> states;
+    std::vector<std::unique_ptr<Buffers>> buffers;
+    /// Each on a cache line of its own: `next` is taken by every worker at
+    /// every chunk, `abort` read at every state.
+    alignas(64) std::atomic<StateId> next{0};
+    alignas(64) std::atomic<bool> abort{false};
+    std::vector<std::optional<StopReason>> stops;
+    std::vector<std::exception_ptr> errors;
+  };
+  void run_worker(std::size_t w, Batch& b);
+  void expand_one(Worker& wk, Buffers& out, Batch& b, std::size_t w, StateId s);
   void thread_main(std::size_t w);
+  void wait_helpers();
 
   const NextStateGenerator& generator_;
   std::size_t robots_;
   std::vector<std::unique_ptr<Worker>> workers_;
-  std::vector<BatchState> states_;
+  Batch batches_[2];
+  std::size_t current_ = 0;  ///< the batch finish() ended last
+  std::size_t flight_ = 0;   ///< the batch start() began last
+  bool in_flight_ = false;
   std::vector<std::thread> threads_;
-
-  // The batch being expanded (valid between the start and the end of expand()).
-  const StateStore* store_ = nullptr;
-  StateId first_ = 0, last_ = 0;
-  Monitor* monitor_ = nullptr;
-  const Goal* goal_ = nullptr;
-  std::atomic<StateId> next_{0};
-  std::atomic<bool> abort_{false};
-  std::vector<std::optional<StopReason>> stops_;
-  std::vector<std::exception_ptr> errors_;
 
   std::mutex mutex_;
   std::condition_variable wake_, done_;

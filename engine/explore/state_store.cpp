@@ -1,5 +1,7 @@
 #include "engine/explore/state_store.hpp"
 
+#include <new>
+
 #include "engine/io/checkpoint.hpp"
 #include "geometry/errors.hpp"
 
@@ -452,18 +454,39 @@ StateStore::StateStore() : offsets_{0}, slots_(1024) {}
 std::uint64_t StateStore::hash_of(StateId id) const { return hash_bytes(encoding(id)); }
 
 std::pair<StateId, bool> StateStore::insert(std::string_view e) {
-  const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
+  return insert_at(e, slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; }));
+}
+
+std::size_t StateStore::start_slot(std::string_view e, const Hint& hint) const {
+  return hint.generation == generation_ ? hint.slot : hash_bytes(e);
+}
+
+std::pair<StateId, bool> StateStore::insert(std::string_view e, const Hint& hint) {
+  // The slots from the home slot to the hint's were occupied by other
+  // states when the hint was taken, and still are: the table has neither
+  // grown nor lost a state since (the generation says so).  Any state
+  // stored since lies at or after the hint's slot, so probing on from
+  // there finds `e` if it is stored, or the slot it goes to.
+  return insert_at(e, slots_.probe_at(start_slot(e, hint), [&](StateId id) { return encoding(id) == e; }));
+}
+
+std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t slot) {
   if (slots_.at(slot) != IdTable::kEmpty) return {slots_.at(slot), false};
   const auto id = static_cast<StateId>(size());
   arena_.insert(arena_.end(), e.begin(), e.end());
   offsets_.push_back(arena_.size());
   slots_.set(slot, id);
   // Keep the load below 1/2 so that probes stay short.
-  if (2 * size() > slots_.slots()) slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); });
+  if (2 * size() > slots_.slots()) {
+    slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); });
+    ++generation_;
+  }
   return {id, true};
 }
 
 void StateStore::prefetch(std::string_view e) const { slots_.prefetch(hash_bytes(e)); }
+
+void StateStore::prefetch(std::string_view e, const Hint& hint) const { slots_.prefetch_slot(start_slot(e, hint)); }
 
 std::optional<StateId> StateStore::find(std::string_view e) const {
   const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
@@ -471,7 +494,102 @@ std::optional<StateId> StateStore::find(std::string_view e) const {
   return slots_.at(slot);
 }
 
+std::optional<StateId> StateStore::find_shared(std::string_view e, Hint* hint) const {
+  const IdTable& table = reading_detached_ ? detached_ : slots_;
+  const std::size_t slot = table.probe_shared(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
+  const StateId id = table.at_shared(slot);
+  if (id != IdTable::kEmpty) return id;
+  // A hint in the detached table is stale by construction.
+  if (hint != nullptr) *hint = Hint{slot, reading_detached_ ? Hint{}.generation : generation_};
+  return std::nullopt;
+}
+
+void StateStore::clear() {
+  arena_.clear();
+  offsets_.assign(1, 0);
+  slots_.reset(0, slots_.slots());
+  ++generation_;
+}
+
+std::size_t StateStore::slots_for(std::size_t states) const {
+  std::size_t n = slots_.slots();
+  while (2 * states > n) n *= 2;
+  return n;
+}
+
+void StateStore::reserve(std::size_t states, std::size_t bytes) {
+  if (!reserve_space(states, bytes)) throw std::bad_alloc();
+  const std::size_t slots = slots_for(size() + states);
+  if (slots > slots_.slots()) {
+    slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, slots);
+    ++generation_;
+  }
+}
+
+bool StateStore::detach_table(std::size_t states) {
+  assert(!reading_detached_);
+  const std::size_t slots = slots_for(size() + states);
+  if (slots <= slots_.slots()) return false;
+  detached_ = std::move(slots_);
+  slots_ = IdTable();
+  rebuilt_slots_ = slots;
+  reading_detached_ = true;
+  // Hints taken in the detached table are stale in the rebuilt one; the
+  // generation changes now, before any reader runs, so that find_shared()
+  // never reads it while it changes.
+  ++generation_;
+  return true;
+}
+
+void StateStore::rebuild_table() {
+  assert(reading_detached_ && rebuilt_slots_ > slots_.slots());
+  slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, rebuilt_slots_);
+}
+
+void StateStore::drop_detached() {
+  if (!reading_detached_) return;
+  reading_detached_ = false;
+  detached_.release();
+}
+
+void StateStore::reattach_table() {
+  assert(reading_detached_);
+  slots_ = std::move(detached_);
+  detached_ = IdTable();
+  reading_detached_ = false;
+  ++generation_;
+}
+
+bool StateStore::reserve_space(std::size_t states, std::size_t bytes) {
+  // At least doubling, so that a reserve before every batch still costs
+  // amortised O(1) per state.
+  try {
+    if (arena_.size() + bytes > arena_.capacity()) arena_.reserve(std::max(2 * arena_.capacity(), arena_.size() + bytes));
+    if (offsets_.size() + states > offsets_.capacity()) {
+      offsets_.reserve(std::max(2 * offsets_.capacity(), offsets_.size() + states));
+    }
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
+  return true;
+}
+
+std::size_t StateStore::reserve_growth(std::size_t states, std::size_t bytes) const {
+  std::size_t grow = 0;
+  if (arena_.size() + bytes > arena_.capacity()) grow += std::max(2 * arena_.capacity(), arena_.size() + bytes);
+  if (offsets_.size() + states > offsets_.capacity()) {
+    grow += std::max(2 * offsets_.capacity(), offsets_.size() + states) * sizeof(std::uint64_t);
+  }
+  const std::size_t slots = slots_for(size() + states);
+  if (slots > slots_.slots()) grow += slots * sizeof(StateId);
+  return grow;
+}
+
 std::size_t StateStore::memory_bytes() const {
+  return arena_.size() + offsets_.size() * sizeof(std::uint64_t) + slots_.bytes();
+}
+
+std::size_t StateStore::capacity_bytes() const {
   return arena_.capacity() + offsets_.capacity() * sizeof(std::uint64_t) + slots_.bytes();
 }
 
@@ -488,6 +606,7 @@ void StateStore::truncate(std::size_t n) {
   // Last inserted first: the table is then exactly what it was before
   // these insertions (when it did not grow).
   for (std::size_t id = size(); id-- > n;) slots_.erase(static_cast<StateId>(id), [this](StateId i) { return hash_of(i); });
+  ++generation_;
   arena_.resize(offsets_[n]);
   offsets_.resize(n + 1);
 }
@@ -509,6 +628,7 @@ bool StateStore::load(CheckpointReader& in) {
   // The table size an uninterrupted run would have: doubled from 1024
   // while the load exceeds 1/2.
   slots_.reset(size(), 1024);
+  ++generation_;
   for (StateId id = 0; id < size(); ++id) {
     const std::string_view e = encoding(id);
     const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId other) { return encoding(other) == e; });

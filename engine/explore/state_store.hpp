@@ -95,6 +95,64 @@ public:
   std::pair<StateId, bool> insert(std::string_view encoding);
   /// The id of `encoding` when stored.
   std::optional<StateId> find(std::string_view encoding) const;
+  /// Where a lookup that found nothing ended, for an insert() of the same
+  /// encoding later: that insert then probes on from there instead of
+  /// comparing again with every state before it.  Valid while the table
+  /// neither grows nor loses a state.
+  struct Hint {
+    std::uint64_t slot = 0;
+    std::uint64_t generation = ~std::uint64_t{0};  ///< of the table it was taken in
+  };
+  /// find() for a thread other than the one inserting, while it inserts
+  /// within a reserve(): it sees each state either not yet or whole.  When
+  /// nothing is found, `hint` (if given) says where the probe ended.
+  std::optional<StateId> find_shared(std::string_view encoding, Hint* hint = nullptr) const;
+  /// insert() of an encoding that a find_shared() with `hint` did not find:
+  /// the same result, with the compares of the part of the probe that the
+  /// hint covers skipped (all of them, when no state was stored in between
+  /// at the end of that probe).  A stale hint is ignored.
+  std::pair<StateId, bool> insert(std::string_view encoding, const Hint& hint);
+  /// prefetch() for an insert() with `hint`.
+  void prefetch(std::string_view encoding, const Hint& hint) const;
+  /// Removes every state and keeps the memory (the workers' stores of new
+  /// encodings, reused from batch to batch).
+  void clear();
+  /// Makes room for `states` more states of `bytes` bytes in all: until
+  /// they are inserted, insert() neither moves the arena nor the offsets
+  /// nor grows the hash table, so find_shared() may run meanwhile.
+  /// Cost: O(size()) when the table grows.
+  void reserve(std::size_t states, std::size_t bytes);
+  /// For lookups on other threads across a growth of the table: when the
+  /// table must grow for `states` more states, moves it aside, where
+  /// find_shared() keeps reading it (and sees none of the states inserted
+  /// from now on), and returns true.  The store then takes no insert() and
+  /// no find() until rebuild_table().  Precondition: no find_shared() runs.
+  bool detach_table(std::size_t states);
+  /// Builds the grown table from the arena, on the owner's thread while
+  /// find_shared() reads the detached one.  Cost: O(size()).
+  void rebuild_table();
+  /// Frees the detached table: find_shared() reads the store's own again.
+  /// Precondition: no find_shared() runs.  No effect when none is detached.
+  void drop_detached();
+  /// Puts the detached table back (its rebuild failed).  Precondition: no
+  /// find_shared() runs.
+  void reattach_table();
+  /// Gives the arena and the offsets room for `states` more states of
+  /// `bytes` bytes in all (the table untouched), at least doubling what
+  /// they have; for a caller that knows how far the store will grow, and
+  /// before the lookups of a batch.  The part not written is address space
+  /// only.  False when the memory is refused (the store is then as good as
+  /// before, perhaps with more capacity).
+  bool reserve_space(std::size_t states, std::size_t bytes);
+  /// Whether the arena and the offsets have room for `states` more states
+  /// of `bytes` bytes without growing.
+  bool has_space(std::size_t states, std::size_t bytes) const {
+    return arena_.size() + bytes <= arena_.capacity() && offsets_.size() + states <= offsets_.capacity();
+  }
+  /// The bytes that reserve(states, bytes) would allocate.  Cost: O(1).
+  std::size_t reserve_growth(std::size_t states, std::size_t bytes) const;
+  /// The bytes of all encodings stored.
+  std::size_t encoding_bytes() const { return arena_.size(); }
   /// Brings the hash slot of `encoding` into the cache, for an insert() or
   /// find() of it soon after (the explorer's commit of a parallel batch).
   void prefetch(std::string_view encoding) const;
@@ -102,8 +160,12 @@ public:
     return {reinterpret_cast<const char*>(arena_.data()) + offsets_[id], offsets_[id + 1] - offsets_[id]};
   }
   std::size_t size() const { return offsets_.size() - 1; }
-  /// Bytes held by the store (arena, offsets, hash table), for reports.
+  /// Bytes held by the store, for reports: the arena and the offsets
+  /// written (their reserved rest is address space only) and the table.
   std::size_t memory_bytes() const;
+  /// Bytes allocated: the capacities of the arena, the offsets and the
+  /// table (what insert_growth() predicts the changes of).
+  std::size_t capacity_bytes() const;
 
   /// Bytes that insert() of an encoding of `length` bytes would allocate
   /// (the doublings of the arena, the offsets, the hash table), 0 when it
@@ -122,7 +184,20 @@ public:
 
 private:
   std::uint64_t hash_of(StateId id) const;
+  /// The table size that keeps `states` states at load at most 1/2.
+  std::size_t slots_for(std::size_t states) const;
+  /// Where a probe for `e` starts: the hint's slot when it is current.
+  std::size_t start_slot(std::string_view e, const Hint& hint) const;
+  std::pair<StateId, bool> insert_at(std::string_view e, std::size_t slot);
   std::vector<std::uint8_t> arena_;
+  /// Incremented whenever a state may move or vanish in the table (it
+  /// grows, states are removed): a Hint of another generation is stale.
+  std::uint64_t generation_ = 0;
+  /// The table that find_shared() reads while the store's own is rebuilt
+  /// (detach_table()), and the size of the rebuilt one.
+  IdTable detached_;
+  bool reading_detached_ = false;
+  std::size_t rebuilt_slots_ = 0;
   std::vector<std::uint64_t> offsets_;
   IdTable slots_;  ///< the ids, hashed by their encodings
 };

@@ -4,9 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <random>
-
 #include <string>
+#include <thread>
 #include <vector>
 #include "tests/support/exact_values.hpp"
 
@@ -296,15 +297,15 @@ TEST(StateStore, InsertGrowthPredictsTheDoublings) {
   std::size_t predicted = 0, happened = 0;
   for (int i = 0; i < 20000; ++i) {
     const std::string e = "state " + std::to_string(i);
-    const std::size_t before = st.memory_bytes();
+    const std::size_t before = st.capacity_bytes();
     const std::size_t growth = st.insert_growth(e.size());
     st.insert(e);
-    const bool grew = st.memory_bytes() > before;
+    const bool grew = st.capacity_bytes() > before;
     predicted += growth > 0;
     happened += grew;
     EXPECT_EQ(growth > 0, grew) << i;
     if (grew) {
-      EXPECT_GE(growth, st.memory_bytes() - before) << i;
+      EXPECT_GE(growth, st.capacity_bytes() - before) << i;
     }
   }
   EXPECT_EQ(predicted, happened);
@@ -396,6 +397,158 @@ TEST(EncodeCanonical, SymmetricIntegerEncoderAgreesWithGmp) {
   EXPECT_GT(within, 3000u);
   EXPECT_GT(overflow, 10u);
   EXPECT_GT(moved, 500u);
+}
+
+// Encodings of states, varied in length so that probes meet clusters.
+std::vector<std::string> some_encodings(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n; ++i) {
+    v.push_back(std::to_string(seed) + ":" + std::to_string(i) + std::string(rng() % 7, 'x'));
+  }
+  return v;
+}
+
+TEST(StateStore, AnInsertFromAHintGivesTheIdsOfAPlainInsert) {
+  // A worker looks up encodings that are not stored (keeping hints), the
+  // explorer then stores other states and then these, from the hints: the
+  // ids and every later lookup are those of plain inserts in that order.
+  const std::vector<std::string> first = some_encodings(3000, 1), later = some_encodings(3000, 2);
+  for (const bool grow_between : {false, true}) {
+    StateStore hinted, plain;
+    for (std::size_t i = 0; i < 1000; ++i) {
+      hinted.insert(first[i]);
+      plain.insert(first[i]);
+    }
+    // Room for what follows, unless the table is to grow in between (the
+    // hints are then stale and must be ignored).
+    if (!grow_between) hinted.reserve(6000, 200000);
+    std::vector<StateStore::Hint> hints(later.size());
+    for (std::size_t i = 0; i < later.size(); ++i) {
+      ASSERT_FALSE(hinted.find_shared(later[i], &hints[i]).has_value());
+    }
+    for (std::size_t i = 1000; i < first.size(); ++i) {
+      EXPECT_EQ(hinted.insert(first[i]), plain.insert(first[i])) << i;
+    }
+    for (std::size_t i = 0; i < later.size(); ++i) {
+      EXPECT_EQ(hinted.insert(later[i], hints[i]), plain.insert(later[i])) << grow_between << " " << i;
+    }
+    // A second insert from the same hint finds the state.
+    for (std::size_t i = 0; i < later.size(); i += 7) {
+      EXPECT_EQ(hinted.insert(later[i], hints[i]), plain.insert(later[i])) << i;
+    }
+    for (const auto* set : {&first, &later}) {
+      for (const std::string& e : *set) EXPECT_EQ(hinted.find(e), plain.find(e));
+    }
+    EXPECT_FALSE(hinted.find("absent").has_value());
+  }
+}
+
+TEST(StateStore, AReserveKeepsTheArenaAndTheTableInPlace) {
+  const std::vector<std::string> enc = some_encodings(5000, 3);
+  StateStore st;
+  for (std::size_t i = 0; i < 100; ++i) st.insert(enc[i]);
+  std::size_t bytes = 0;
+  for (std::size_t i = 100; i < enc.size(); ++i) bytes += enc[i].size();
+  EXPECT_GT(st.reserve_growth(enc.size() - 100, bytes), 0u);
+  st.reserve(enc.size() - 100, bytes);
+  EXPECT_EQ(st.reserve_growth(enc.size() - 100, bytes), 0u);
+  const std::size_t capacity = st.capacity_bytes();
+  const char* arena = st.encoding(0).data();
+  for (std::size_t i = 100; i < enc.size(); ++i) {
+    EXPECT_EQ(st.insert_growth(enc[i].size()), 0u) << i;
+    st.insert(enc[i]);
+  }
+  EXPECT_EQ(st.capacity_bytes(), capacity);
+  EXPECT_EQ(st.encoding(0).data(), arena);
+  EXPECT_EQ(st.memory_bytes() <= st.capacity_bytes(), true);
+}
+
+TEST(StateStore, ADetachedTableServesLookupsWhileTheOwnerRebuildsAndInserts) {
+  // The explorer's pattern when the table must grow for a batch: readers
+  // keep the old table, the owner rebuilds a larger one and stores new
+  // states in it; readers see the old states only, the owner everything.
+  const std::vector<std::string> enc = some_encodings(20000, 4);
+  StateStore st, reference;
+  for (std::size_t i = 0; i < 3000; ++i) {
+    st.insert(enc[i]);
+    reference.insert(enc[i]);
+  }
+  std::size_t bytes = 0;
+  for (std::size_t i = 3000; i < enc.size(); ++i) bytes += enc[i].size();
+  ASSERT_TRUE(st.reserve_space(enc.size() - 3000, bytes));
+  ASSERT_TRUE(st.detach_table(enc.size() - 3000));
+  std::atomic<bool> done{false};
+  std::atomic<std::size_t> wrong{0};
+  std::thread reader([&] {
+    while (!done.load()) {
+      for (std::size_t i = 0; i < enc.size(); i += 11) {
+        StateStore::Hint hint;
+        const auto id = st.find_shared(enc[i], &hint);
+        if (i < 3000 ? id != std::optional<StateId>(i) : id.has_value()) wrong.fetch_add(1);
+        // A hint taken in the detached table is never used as current.
+        if (!id && hint.generation != StateStore::Hint{}.generation) wrong.fetch_add(1);
+      }
+    }
+  });
+  st.rebuild_table();
+  for (std::size_t i = 3000; i < enc.size(); ++i) EXPECT_EQ(st.insert(enc[i]), reference.insert(enc[i])) << i;
+  done.store(true);
+  reader.join();
+  EXPECT_EQ(wrong.load(), 0u);
+  st.drop_detached();
+  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find_shared(enc[i]), std::optional<StateId>(i)) << i;
+  // A table that need not grow is not detached.
+  EXPECT_FALSE(st.detach_table(1));
+}
+
+TEST(StateStore, AReattachedTableIsTheTableBefore) {
+  const std::vector<std::string> enc = some_encodings(3000, 7);
+  StateStore st;
+  for (const std::string& e : enc) st.insert(e);
+  ASSERT_TRUE(st.detach_table(100000));
+  st.reattach_table();
+  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find(enc[i]), std::optional<StateId>(i));
+  EXPECT_EQ(st.insert("new"), std::make_pair(static_cast<StateId>(enc.size()), true));
+}
+
+TEST(StateStore, ALookupOnAnotherThreadSeesAStateWholeOrNotAtAll) {
+  // One thread inserts within a reserve while another looks the same
+  // encodings up: every answer is "not yet" or the state's own id.
+  const std::vector<std::string> enc = some_encodings(20000, 5);
+  StateStore st;
+  st.insert("first");
+  std::size_t bytes = 0;
+  for (const std::string& e : enc) bytes += e.size();
+  st.reserve(enc.size(), bytes);
+  std::atomic<bool> done{false};
+  std::atomic<std::size_t> wrong{0}, seen{0};
+  std::thread reader([&] {
+    while (!done.load()) {
+      for (std::size_t i = 0; i < enc.size(); i += 13) {
+        if (const auto id = st.find_shared(enc[i])) {
+          seen.fetch_add(1);
+          if (*id != i + 1) wrong.fetch_add(1);
+        }
+      }
+    }
+  });
+  for (const std::string& e : enc) st.insert(e);
+  done.store(true);
+  reader.join();
+  EXPECT_EQ(wrong.load(), 0u);
+  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find_shared(enc[i]), std::optional<StateId>(i + 1));
+}
+
+TEST(StateStore, ClearEmptiesAndKeepsWorking) {
+  StateStore st;
+  const std::vector<std::string> enc = some_encodings(3000, 6);
+  for (const std::string& e : enc) st.insert(e);
+  st.clear();
+  EXPECT_EQ(st.size(), 0u);
+  EXPECT_FALSE(st.find(enc[0]).has_value());
+  for (std::size_t i = 0; i < 100; ++i) EXPECT_EQ(st.insert(enc[i]), std::make_pair(static_cast<StateId>(i), true));
+  EXPECT_EQ(st.encoding(5), enc[5]);
 }
 
 }  // namespace
