@@ -420,7 +420,7 @@ StateId Explorer::batch_end(StateId first, const Probe& probe) const {
   // one-thread search has expanded then) and before the first state at the
   // depth limit (depths never decrease along the ids; a depth not reached
   // by any stored state yet starts after them all).
-  const std::size_t per_batch = 1024 * parallel_.threads;
+  const std::size_t per_batch = parallel_.batch_per_thread * parallel_.threads;
   StateId last = static_cast<StateId>(std::min<std::size_t>(store_.size(), first + per_batch));
   if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, first + 1)));
   if (limits_.max_depth < level_begin_.size()) last = std::min(last, level_begin_[limits_.max_depth]);

@@ -10,6 +10,7 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace ascat {
@@ -51,14 +52,16 @@ public:
 
   /// probe() for a reader on another thread than the one that calls
   /// set(): each slot is read with acquire order, so the key of an id it
-  /// sees is seen whole.  Precondition: the table does not grow (and no id
-  /// is erased) meanwhile.
+  /// sees is seen whole.  Returns the slot and the id read there (kEmpty
+  /// when the probe ended at an empty slot): the slot itself may be filled
+  /// by then.  Precondition: the table does not grow (and no id is erased)
+  /// meanwhile.
   template <class Eq>
-  std::size_t probe_shared(std::uint64_t hash, Eq eq) const {
+  std::pair<std::size_t, std::uint32_t> probe_shared(std::uint64_t hash, Eq eq) const {
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
       const std::uint32_t id = __atomic_load_n(&slots_[i], __ATOMIC_ACQUIRE);
-      if (id == kEmpty || eq(id)) return i;
+      if (id == kEmpty || eq(id)) return {i, id};
     }
   }
 
@@ -71,8 +74,6 @@ public:
 
   /// The id at `slot` (kEmpty when empty).
   std::uint32_t at(std::size_t slot) const { return slots_[slot]; }
-  /// at() with acquire order, after a probe_shared().
-  std::uint32_t at_shared(std::size_t slot) const { return __atomic_load_n(&slots_[slot], __ATOMIC_ACQUIRE); }
   /// Puts `id` into the empty slot that probe() returned, with release
   /// order: a probe_shared() on another thread that sees `id` also sees
   /// what the caller wrote of its key before.  (A plain store on x86.)

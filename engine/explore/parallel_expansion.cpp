@@ -142,14 +142,18 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
     Buffers& out;
     IntegerConfiguration& scratch;
     std::size_t robots;
-  } lookup{store, out, wk.work_scratch, robots_};
+    std::size_t stored;
+  } lookup{store, out, wk.work_scratch, robots_, b.stored};
   const IdOf id_of = [l = &lookup](const std::string& e) -> std::optional<StateId> {
     poll_stop();
-    // The explorer may be committing the batch before this one: a state it
-    // stores meanwhile is found or not, and the commit gives the same id
-    // either way.
+    // The explorer may be committing the batch before this one meanwhile.
+    // Only the states stored before this batch started are taken from the
+    // store; one the commit stores meanwhile gets a provisional id like any
+    // other new state, which the commit of this batch resolves to the same
+    // id.  So a state keeps its id throughout the batch, which equal
+    // actions rely on: they are recognised by their targets' ids.
     StateStore::Hint hint;
-    if (const auto id = l->store.find_shared(e, &hint)) return id;
+    if (const auto id = l->store.find_shared(e, &hint, l->stored)) return id;
     const auto [local, inserted] = l->out.created.insert(e);
     if (inserted) {
       l->out.created_collision.push_back(encoded_collision(e, l->robots, l->scratch));
@@ -223,6 +227,7 @@ void ParallelExpander::start(const StateStore& store, StateId first, StateId las
   b.store = &store;
   b.first = first;
   b.last = last;
+  b.stored = store.size();
   b.monitor = &monitor;
   b.goal = goal;
   b.states.assign(last - first, BatchState{});

@@ -35,6 +35,10 @@ struct ParallelOptions {
   /// Worker threads of the exploration and the end-component analysis;
   /// 1: everything on the caller's thread.  Results never depend on it.
   std::size_t threads = 1;
+  /// States per thread in a batch, at most (docs/performance.md, "Parallel
+  /// search", for the measured choice).  Results never depend on it; the
+  /// tests make it small to cut a search into many batches.
+  std::size_t batch_per_thread = 4096;
 };
 
 /// The number of threads of this machine (at least 1).
@@ -168,6 +172,9 @@ private:
   struct Batch {
     const StateStore* store = nullptr;
     StateId first = 0, last = 0;
+    /// The states stored when the batch started: the only ones its workers
+    /// take from the store (see expand_one()).
+    std::size_t stored = 0;
     Monitor* monitor = nullptr;
     const Goal* goal = nullptr;
     std::vector<BatchState> states;

@@ -84,9 +84,10 @@ Explorer::Goal meeting_goal(const Configuration& start) {
   };
 }
 
-std::unique_ptr<Explorer> explore(const Game& game, const Setting& s, std::size_t threads) {
+std::unique_ptr<Explorer> explore(const Game& game, const Setting& s, std::size_t threads,
+                                  std::size_t batch_per_thread = ParallelOptions{}.batch_per_thread) {
   auto ex = std::make_unique<Explorer>(*game.gen, Quotient::similarity, game.lim, quiet(), s.path, s.symmetry,
-                                       ParallelOptions{threads});
+                                       ParallelOptions{threads, batch_per_thread});
   ex->explore(game.start, s.goal ? meeting_goal(game.start) : nullptr, s.probe ? good_component_probe() : nullptr);
   return ex;
 }
@@ -103,6 +104,13 @@ TEST_P(ThreadCount, GivesTheSameExploration) {
   for (std::size_t threads : {2, 4}) {
     SCOPED_TRACE(threads);
     const auto many = explore(game, s, threads);
+    expect_same_exploration(*one, *many);
+  }
+  // Small batches: many of them, each expanded while the one before is
+  // committed, across the store's growths and every cut above.
+  for (const auto& [threads, batch] : {std::pair<std::size_t, std::size_t>{2, 16}, {4, 8}, {2, 100}}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads, batches of " + std::to_string(batch) + " per thread");
+    const auto many = explore(game, s, threads, batch);
     expect_same_exploration(*one, *many);
   }
 }
