@@ -143,8 +143,7 @@ public:
     void clear_batch();
   };
 
-  /// The first and the end of the current batch.
-  StateId first() const { return batches_[current_].first; }
+  /// The end of the current batch.
   StateId last() const { return batches_[current_].last; }
   /// What the worker that expanded `s` recorded (s in the current batch).
   const BatchState& state(StateId s) const { return batches_[current_].states[s - batches_[current_].first]; }
