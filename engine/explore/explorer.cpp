@@ -23,8 +23,12 @@ Explorer::~Explorer() = default;
 namespace {
 
 /// Vectors below this size grow by doubling; larger ones at once to the
-/// size the search is projected to reach.
-constexpr std::size_t kLargeVector = std::size_t{1} << 24;
+/// size the search is projected to reach.  Small, since the projection is
+/// address space only: the doublings below it copy little, while each one
+/// above it copied megabytes -- in a parallel search on the thread that
+/// the others wait for before their next batch (docs/performance.md,
+/// "Parallel search").
+constexpr std::size_t kLargeVector = std::size_t{1} << 20;
 
 template <class V>
 std::size_t bytes_of(std::size_t elements) {
@@ -145,23 +149,25 @@ void Explorer::index_permutations() {
   }
 }
 
-void Explorer::admit_action(std::size_t targets) {
+void Explorer::admit_actions(std::size_t actions, std::size_t targets) {
   // The graph's offsets are 32-bit: a state that would pass that many
   // actions or targets is rolled back and the search stops as at
-  // --max-states (a stop like any limit's, never a wrapped offset).
-  if (graph_.targets.size() + targets > kMaxGraphOffset || graph_.actions.size() + 1 >= kMaxGraphOffset) {
+  // --max-states (a stop like any limit's, never a wrapped offset).  The
+  // commit of a parallel batch admits a state's actions at once: one of
+  // them passes the limit exactly when all of them together do.
+  if (graph_.targets.size() + targets > kMaxGraphOffset || graph_.actions.size() + actions >= kMaxGraphOffset) {
     throw LimitReached(StopReason::max_states);
   }
   admit_growth(graph_.targets, targets);
   admit_growth(graph_.target_probability, targets);
-  admit_growth(graph_.actions, 1);
-  admit_growth(graph_.action_values, 1);
-  admit_growth(graph_.target_begin, 1);
+  admit_growth(graph_.actions, actions);
+  admit_growth(graph_.action_values, actions);
+  admit_growth(graph_.target_begin, actions);
   if (graph_.robot_symmetry) admit_growth(graph_.target_permutation, targets);
 }
 
 void Explorer::record(const ActionRecord& a) {
-  admit_action(a.count);
+  admit_actions(1, a.count);
   ActionInfo info;
   info.robot = static_cast<std::uint16_t>(a.robot);
   info.compute = a.compute;
@@ -414,14 +420,19 @@ std::optional<StopReason> Explorer::expand_next(const Goal& goal) {
   return std::nullopt;
 }
 
-StateId Explorer::batch_end(StateId first, const Probe& probe) const {
+StateId Explorer::batch_end(StateId first, const Probe& probe, std::size_t at_least) const {
   // The batch: stored states only (the workers read them while the store
   // grows), ending at the next probe (which must see exactly the states a
   // one-thread search has expanded then) and before the first state at the
   // depth limit (depths never decrease along the ids; a depth not reached
-  // by any stored state yet starts after them all).
-  const std::size_t per_batch = parallel_.batch_per_thread * parallel_.threads;
-  StateId last = static_cast<StateId>(std::min<std::size_t>(store_.size(), first + per_batch));
+  // by any stored state yet starts after them all).  A frontier smaller
+  // than two batches is cut in half, so that a batch of stored states is
+  // left to expand while this one is committed: a batch that took the
+  // whole frontier would leave the other threads idle during its commit,
+  // since the states after it are the ones its commit stores.
+  const std::size_t per_batch = std::max(parallel_.batch_per_thread * parallel_.threads, at_least);
+  const std::size_t stored = store_.size() - std::min<std::size_t>(store_.size(), first);
+  StateId last = static_cast<StateId>(first + std::min(per_batch, (stored + 1) / 2));
   if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, first + 1)));
   if (limits_.max_depth < level_begin_.size()) last = std::min(last, level_begin_[limits_.max_depth]);
   return std::max(last, first);
@@ -486,9 +497,13 @@ void Explorer::start_next_batch(StateId first, const Probe& probe, const Paralle
   if (!store_.reserve_space(room, bytes)) return;
   // A table that must grow is rebuilt while the workers read the old one,
   // which they then do for this batch: they do not see the states the
-  // commit stores meanwhile, and give those provisional ids instead.
+  // commit stores meanwhile, and give those provisional ids instead.  The
+  // rebuild and then the commit run on this thread, so the batch is made
+  // long enough to keep the others busy meanwhile: a rebuild rehashes every
+  // stored state (tens of nanoseconds each), an expansion takes
+  // microseconds, so a thirty-second of the store per thread is enough.
   const bool detached = store_.detach_table(room);
-  pool_->start(store_, first, last, *monitor_, goal);
+  pool_->start(store_, first, detached ? batch_end(first, probe, store_.size() / 32 * parallel_.threads) : last, *monitor_, goal);
   if (!detached) return;
   try {
     store_.rebuild_table();
@@ -525,25 +540,55 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
       }
     }
     wk.resolved.resize(st.created_end, ParallelExpander::kProvisional);
-    for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
-      const std::string_view enc = wk.created.encoding(static_cast<StateId>(i));
-      if (store_.size() >= limits_.max_states) {
-        if (const auto id = store_.find(enc)) {
-          wk.resolved[i] = *id;
-          continue;
-        }
-        // The store fills up inside this state: the one-thread search
-        // drops its successors from there on (which changes the state's
-        // actions), so the state is expanded again exactly as it does it.
-        rollback(before);
-        fallback = true;
-        return expand_next(goal);
+    // Every state this one stores is one deeper than it.
+    const std::size_t depth = depth_of(cursor_);
+    const std::size_t created = st.created_end - st.created_begin;
+    if (created > 0 && store_.size() + created <= limits_.max_states) {
+      // The store has room for all of them: the memory of every insertion
+      // is admitted at once, as a one-thread search admits it one by one (a
+      // state that does not fit is rolled back either way).
+      std::size_t bytes = 0;
+      for (std::size_t i = st.created_begin; i < st.created_end; ++i) bytes += wk.created.encoding(static_cast<StateId>(i)).size();
+      project_store(created, bytes);
+      if (const std::size_t grow = store_.reserve_growth(created, bytes)) monitor_->admit(grow);
+      admit_growth(level_begin_, 1);
+      admit_growth(graph_.collision, created, true);
+      reserve_growth(graph_.explored, store_.size() + created);
+      reserve_growth(graph_.action_begin, store_.size() + created + 1);
+      for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
+        // One probe of the store finds the encoding (a state before this
+        // one in the batch stored it) or stores it.
+        const auto [id, inserted] = store_.insert(wk.created.encoding(static_cast<StateId>(i)), wk.created_hint[i]);
+        wk.resolved[i] = id;
+        if (!inserted) continue;
+        if (depth + 1 == level_begin_.size()) level_begin_.push_back(id);
+        graph_.collision.push_back(wk.created_collision[i]);
       }
-      // One probe of the store finds the encoding (a state before this one
-      // in the batch stored it) or stores it.
-      wk.resolved[i] = insert_state(enc, wk.created_collision[i], &wk.created_hint[i]);
+    } else {
+      for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
+        const std::string_view enc = wk.created.encoding(static_cast<StateId>(i));
+        if (store_.size() >= limits_.max_states) {
+          if (const auto id = store_.find(enc)) {
+            wk.resolved[i] = *id;
+            continue;
+          }
+          // The store fills up inside this state: the one-thread search
+          // drops its successors from there on (which changes the state's
+          // actions), so the state is expanded again exactly as it does it.
+          rollback(before);
+          fallback = true;
+          return expand_next(goal);
+        }
+        wk.resolved[i] = insert_state(enc, wk.created_collision[i], &wk.created_hint[i]);
+      }
     }
-    stats_.max_depth_reached = std::max<std::size_t>(stats_.max_depth_reached, depth_of(cursor_));
+    stats_.max_depth_reached = std::max(stats_.max_depth_reached, depth);
+    if (st.action_end > st.action_begin) {
+      // The state's targets are one range of the worker's buffers.
+      const BatchAction& last = wk.actions[st.action_end - 1];
+      admit_actions(st.action_end - st.action_begin,
+                    last.target_begin + last.count - wk.actions[st.action_begin].target_begin);
+    }
     for (std::size_t a = st.action_begin; a < st.action_end; ++a) commit_action(wk, wk.actions[a]);
     stats_.dropped += st.dropped;
     work_.integer_states += st.integer ? 1 : 0;
@@ -574,7 +619,6 @@ std::uint32_t Explorer::global_value(ParallelExpander::Buffers& w, std::uint32_t
 }
 
 void Explorer::commit_action(ParallelExpander::Buffers& w, const BatchAction& a) {
-  admit_action(a.count);
   for (std::uint64_t t = a.target_begin; t < a.target_begin + a.count; ++t) {
     StateId id = w.targets[t];
     if ((id & ParallelExpander::kProvisional) != 0) id = w.resolved[id & ~ParallelExpander::kProvisional];

@@ -171,8 +171,9 @@ private:
   /// while the next batch is expanded (or expands the first only, when the
   /// frontier is small): the stop it ends with, nothing otherwise.
   std::optional<StopReason> expand_batch(const Goal& goal, const Probe& probe);
-  /// The end of a batch that starts at stored state `first`.
-  StateId batch_end(StateId first, const Probe& probe) const;
+  /// The end of a batch that starts at stored state `first`, of at least
+  /// `at_least` states when the frontier is large enough.
+  StateId batch_end(StateId first, const Probe& probe, std::size_t at_least = 0) const;
   /// Starts the batch after the current one (from `first`) on the helper
   /// threads, when it is large enough and the store has room for what the
   /// current batch's commit adds.
@@ -186,7 +187,8 @@ private:
   /// which drops exactly the successors a one-thread search drops, and the
   /// batch ends.
   std::optional<StopReason> commit_state(const Goal& goal, bool& fallback);
-  /// Appends one action of a worker's batch to the graph and the statistics.
+  /// Appends one action of a worker's batch to the graph and the
+  /// statistics.  Precondition: admit_actions() admitted it.
   void commit_action(ParallelExpander::Buffers& w, const BatchAction& a);
   /// The graph's value id of worker `w`'s local value `local`.
   std::uint32_t global_value(ParallelExpander::Buffers& w, std::uint32_t local);
@@ -218,9 +220,10 @@ private:
   void project_store(std::size_t states, std::size_t bytes);
   /// Memory the analysis of the graph will need (kept free by the monitor).
   std::size_t analysis_reserve() const;
-  /// Admits the memory of one more action with `targets` targets; throws
-  /// LimitReached (max_states) when the 32-bit offsets would overflow.
-  void admit_action(std::size_t targets);
+  /// Admits the memory of `actions` more actions with `targets` targets in
+  /// all; throws LimitReached (max_states) when the 32-bit offsets would
+  /// overflow.
+  void admit_actions(std::size_t actions, std::size_t targets);
   /// Appends one action with its targets to the graph and the statistics.
   void record(const ActionRecord& a);
   /// The index of `v` in graph_.values, appended when new.

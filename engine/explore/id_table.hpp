@@ -69,8 +69,11 @@ public:
   /// soon after then does not wait for memory).  Cost: O(1), no effect on
   /// the contents.
   void prefetch(std::uint64_t hash) const { __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]); }
-  /// The same for a slot.
-  void prefetch_slot(std::size_t slot) const { __builtin_prefetch(&slots_[slot & (slots_.size() - 1)]); }
+  /// The same for a slot about to be written: the line is asked for in the
+  /// state a write needs, so that the write does not wait for another core
+  /// (the explorer's commit stores a state in the slot where a worker on
+  /// another core ended its probe).
+  void prefetch_slot(std::size_t slot) const { __builtin_prefetch(&slots_[slot & (slots_.size() - 1)], 1); }
 
   /// The id at `slot` (kEmpty when empty).
   std::uint32_t at(std::size_t slot) const { return slots_[slot]; }

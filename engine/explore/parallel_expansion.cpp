@@ -146,14 +146,18 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   } lookup{store, out, wk.work_scratch, robots_, b.stored};
   const IdOf id_of = [l = &lookup](const std::string& e) -> std::optional<StateId> {
     poll_stop();
-    // The explorer may be committing the batch before this one meanwhile.
-    // Only the states stored before this batch started are taken from the
-    // store; one the commit stores meanwhile gets a provisional id like any
-    // other new state, which the commit of this batch resolves to the same
-    // id.  So a state keeps its id throughout the batch, which equal
-    // actions rely on: they are recognised by their targets' ids.
+    // The explorer may be committing the batch before this one meanwhile,
+    // and a state it stores is taken from the store like any other --
+    // unless this worker has given it a provisional id already, when it
+    // keeps that.  So a state keeps its id throughout the batch, which
+    // equal actions rely on: they are recognised by their targets' ids.
+    // (Once found, a state is found again: the store only grows.)
     StateStore::Hint hint;
-    if (const auto id = l->store.find_shared(e, &hint, l->stored)) return id;
+    if (const auto id = l->store.find_shared(e, &hint)) {
+      if (*id < l->stored) return id;
+      if (const auto local = l->out.created.find(e)) return kProvisional | *local;
+      return id;
+    }
     const auto [local, inserted] = l->out.created.insert(e);
     if (inserted) {
       l->out.created_collision.push_back(encoded_collision(e, l->robots, l->scratch));

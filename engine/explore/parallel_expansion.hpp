@@ -171,8 +171,9 @@ private:
   struct Batch {
     const StateStore* store = nullptr;
     StateId first = 0, last = 0;
-    /// The states stored when the batch started: the only ones its workers
-    /// take from the store (see expand_one()).
+    /// The states stored when the batch started: a worker takes a later
+    /// one from the store only when it has not given it a provisional id
+    /// already (see expand_one()).
     std::size_t stored = 0;
     Monitor* monitor = nullptr;
     const Goal* goal = nullptr;

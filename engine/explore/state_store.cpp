@@ -494,14 +494,12 @@ std::optional<StateId> StateStore::find(std::string_view e) const {
   return slots_.at(slot);
 }
 
-std::optional<StateId> StateStore::find_shared(std::string_view e, Hint* hint, std::size_t below) const {
+std::optional<StateId> StateStore::find_shared(std::string_view e, Hint* hint) const {
   const IdTable& table = reading_detached_ ? detached_ : slots_;
   // The id the probe read, not the slot read again: the inserting thread
   // may have filled an empty slot since.
   const auto [slot, id] = table.probe_shared(hash_bytes(e), [&](StateId other) { return encoding(other) == e; });
-  // A state found too new still ends the probe: an insert from its slot
-  // finds it there.
-  if (id != IdTable::kEmpty && id < below) return id;
+  if (id != IdTable::kEmpty) return id;
   // A hint in the detached table is stale by construction.
   if (hint != nullptr) *hint = Hint{slot, reading_detached_ ? Hint{}.generation : generation_};
   return std::nullopt;

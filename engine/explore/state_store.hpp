@@ -104,11 +104,10 @@ public:
     std::uint64_t generation = ~std::uint64_t{0};  ///< of the table it was taken in
   };
   /// find() for a thread other than the one inserting, while it inserts
-  /// within a reserve(): it sees each state either not yet or whole.  A
-  /// state with an id of `below` or more counts as absent.  When nothing is
-  /// found, `hint` (if given) says where the probe ended.
-  std::optional<StateId> find_shared(std::string_view encoding, Hint* hint = nullptr,
-                                     std::size_t below = ~std::size_t{0}) const;
+  /// within a reserve(): it sees each state either not yet or whole, and
+  /// once it has seen a state it sees it at every later call.  When nothing
+  /// is found, `hint` (if given) says where the probe ended.
+  std::optional<StateId> find_shared(std::string_view encoding, Hint* hint = nullptr) const;
   /// insert() of an encoding that a find_shared() with `hint` did not find:
   /// the same result, with the compares of the part of the probe that the
   /// hint covers skipped (all of them, when no state was stored in between
