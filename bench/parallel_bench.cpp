@@ -12,6 +12,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 namespace {
 
 using namespace ascat;
@@ -34,6 +38,39 @@ void BM_ParallelBlindAlg1Periodic3(benchmark::State& state) {
 }
 void BM_ParallelVisionAlg2(benchmark::State& state) { explore_on_threads(state, {"alg2", {}, 3}); }
 
+// What a cache line written on one core costs to read on the other: two
+// threads pass a counter back and forth through one atomic.  The parallel
+// search shares its store between the cores (a worker looks up the states
+// the committing thread has just stored), so its scaling follows this
+// latency, which on a virtual machine depends on where the host runs the
+// two virtual processors at the time (bench/parallel_scaling.py --control).
+void BM_CoreToCoreRoundTrip(benchmark::State& state) {
+  constexpr int kTrips = 200000;
+  struct alignas(64) Line {
+    std::atomic<int> value{0};
+  };
+  for (auto _ : state) {
+    Line line;
+    std::thread other([&] {
+      for (int i = 0; i < kTrips; ++i) {
+        while (line.value.load(std::memory_order_acquire) != 2 * i + 1) {
+        }
+        line.value.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kTrips; ++i) {
+      line.value.store(2 * i + 1, std::memory_order_release);
+      while (line.value.load(std::memory_order_acquire) != 2 * i + 2) {
+      }
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    other.join();
+    state.counters["ns/round trip"] = std::chrono::duration<double, std::nano>(t1 - t0).count() / kTrips;
+  }
+}
+
+BENCHMARK(BM_CoreToCoreRoundTrip)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_ParallelBlindAlg1Periodic3)
     ->Args({2000000, 1})
     ->Args({2000000, 2})

@@ -83,14 +83,20 @@ void ParallelExpander::thread_main(std::size_t w) {
   std::size_t seen = 0;
   for (;;) {
     std::size_t batch = 0;
+    bool releasing = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return quit_ || generation_ != seen; });
       if (quit_) return;
       seen = generation_;
       batch = flight_;
+      releasing = releasing_;
     }
-    run_worker(w, batches_[batch]);
+    if (releasing) {
+      release_worker(w);
+    } else {
+      run_worker(w, batches_[batch]);
+    }
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       --running_;
@@ -304,19 +310,38 @@ void ParallelExpander::forget_value_ids() {
 
 void ParallelExpander::release() {
   assert(!in_flight_);
-  for (auto& wk : workers_) wk->work.release();
+  // Each thread frees what it allocated, all at once: a vision algorithm's
+  // view caches are many small blocks, and freeing every worker's on the
+  // caller's thread was a serial tail of tens of milliseconds at the end
+  // of a search.
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    releasing_ = true;
+    ++generation_;
+    running_ = threads_.size();
+  }
+  wake_.notify_all();
+  release_worker(0);
+  wait_helpers();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    releasing_ = false;
+  }
+  for (Batch& b : batches_) b.states = {};
+}
+
+void ParallelExpander::release_worker(std::size_t w) {
+  workers_[w]->work.release();
   for (Batch& b : batches_) {
-    b.states = {};
-    for (auto& out : b.buffers) {
-      out->actions = {};
-      out->targets = {};
-      out->target_values = {};
-      out->positions = {};
-      out->created = StateStore();
-      out->created_collision = {};
-      out->created_hint = {};
-      out->resolved = {};
-    }
+    Buffers& out = *b.buffers[w];
+    out.actions = {};
+    out.targets = {};
+    out.target_values = {};
+    out.positions = {};
+    out.created = StateStore();
+    out.created_collision = {};
+    out.created_hint = {};
+    out.resolved = {};
   }
 }
 

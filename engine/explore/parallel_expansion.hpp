@@ -157,8 +157,8 @@ public:
   /// Forgets every worker's mapping of local values to the graph's ids (the
   /// graph's table was rolled back).  Precondition: no batch in flight.
   void forget_value_ids();
-  /// Frees the workers' scratch and buffers (after a stop); keeps threads.
-  /// Precondition: no batch in flight.
+  /// Frees the workers' scratch and buffers (after a stop), each thread its
+  /// own; keeps threads.  Precondition: no batch in flight.
   void release();
 
 private:
@@ -187,6 +187,7 @@ private:
     std::vector<std::exception_ptr> errors;
   };
   void run_worker(std::size_t w, Batch& b);
+  void release_worker(std::size_t w);
   void expand_one(Worker& wk, Buffers& out, Batch& b, std::size_t w, StateId s);
   void thread_main(std::size_t w);
   void wait_helpers();
@@ -204,6 +205,7 @@ private:
   std::condition_variable wake_, done_;
   std::size_t generation_ = 0;  ///< batches started
   std::size_t running_ = 0;     ///< helper threads still in the batch
+  bool releasing_ = false;      ///< the helpers are woken to free their scratch, not for a batch
   bool quit_ = false;
 };
 
