@@ -58,12 +58,21 @@ public:
   /// meanwhile.
   template <class Eq>
   std::pair<std::size_t, std::uint32_t> probe_shared(std::uint64_t hash, Eq eq) const {
-    const std::size_t mask = slots_.size() - 1;
+    return probe_shared(slots_.data(), slots_.size() - 1, hash, eq);
+  }
+  /// The same over the slots `slots` of a table of `mask` + 1 slots (its
+  /// data() and mask()), for a reader that keeps those two where the
+  /// writer's thread does not write (StateStore's reader view).
+  template <class Eq>
+  static std::pair<std::size_t, std::uint32_t> probe_shared(const std::uint32_t* slots, std::size_t mask,
+                                                            std::uint64_t hash, Eq eq) {
     for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-      const std::uint32_t id = __atomic_load_n(&slots_[i], __ATOMIC_ACQUIRE);
+      const std::uint32_t id = __atomic_load_n(&slots[i], __ATOMIC_ACQUIRE);
       if (id == kEmpty || eq(id)) return {i, id};
     }
   }
+  const std::uint32_t* data() const { return slots_.data(); }
+  std::size_t mask() const { return slots_.size() - 1; }
 
   /// Asks the processor to bring the slot of `hash` into the cache (a probe
   /// soon after then does not wait for memory).  Cost: O(1), no effect on

@@ -214,13 +214,13 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
     out.actions.push_back(ba);
     if (!with_goal || st.goal || a.exact == nullptr) return;
     if (parent == nullptr) {
-      exact_parent = decode_configuration(store.encoding(s), robots_);
+      exact_parent = decode_configuration(store.encoding_shared(s), robots_);
       parent = &exact_parent;
     }
     st.goal = (*b.goal)(*parent, *a.exact);
   };
   // Through a pointer, for the same reason as id_of.
-  generator_.expand(store.encoding(s), robots_, id_of, with_goal, wk.work,
+  generator_.expand(store.encoding_shared(s), robots_, id_of, with_goal, wk.work,
                     [r = &record](const ActionRecord& a) { (*r)(a); });
   st.action_end = out.actions.size();
   st.created_end = out.created.size();

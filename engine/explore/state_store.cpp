@@ -449,7 +449,43 @@ bool decode_integer_configuration(std::string_view b, std::size_t n, IntegerConf
   return true;
 }
 
-StateStore::StateStore() : offsets_{0}, slots_(1024) {}
+StateStore::StateStore() : offsets_{0}, slots_(1024) { sync_view(); }
+
+StateStore::StateStore(const StateStore& o)
+    : arena_(o.arena_), generation_(o.generation_), detached_(o.detached_), reading_detached_(o.reading_detached_),
+      rebuilt_slots_(o.rebuilt_slots_), offsets_(o.offsets_), slots_(o.slots_) {
+  sync_view();
+}
+
+StateStore::StateStore(StateStore&& o) noexcept : StateStore() { swap(o); }
+
+StateStore& StateStore::operator=(StateStore o) noexcept {
+  swap(o);
+  return *this;
+}
+
+void StateStore::swap(StateStore& o) noexcept {
+  arena_.swap(o.arena_);
+  std::swap(generation_, o.generation_);
+  std::swap(detached_, o.detached_);
+  std::swap(reading_detached_, o.reading_detached_);
+  std::swap(rebuilt_slots_, o.rebuilt_slots_);
+  offsets_.swap(o.offsets_);
+  std::swap(slots_, o.slots_);
+  sync_view();
+  o.sync_view();
+}
+
+void StateStore::sync_view() {
+  // Compared first: an unchanged line stays shared in the readers' caches.
+  const IdTable& table = reading_detached_ ? detached_ : slots_;
+  const std::uint64_t generation = reading_detached_ ? Hint{}.generation : generation_;
+  if (view_.arena != arena_.data()) view_.arena = arena_.data();
+  if (view_.offsets != offsets_.data()) view_.offsets = offsets_.data();
+  if (view_.slots != table.data()) view_.slots = table.data();
+  if (view_.mask != table.mask()) view_.mask = table.mask();
+  if (view_.generation != generation) view_.generation = generation;
+}
 
 std::uint64_t StateStore::hash_of(StateId id) const { return hash_bytes(encoding(id)); }
 
@@ -473,14 +509,21 @@ std::pair<StateId, bool> StateStore::insert(std::string_view e, const Hint& hint
 std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t slot) {
   if (slots_.at(slot) != IdTable::kEmpty) return {slots_.at(slot), false};
   const auto id = static_cast<StateId>(size());
-  arena_.insert(arena_.end(), e.begin(), e.end());
-  offsets_.push_back(arena_.size());
+  try {
+    arena_.insert(arena_.end(), e.begin(), e.end());
+    offsets_.push_back(arena_.size());
+  } catch (...) {
+    // The arena may have moved before the offsets failed to grow.
+    sync_view();
+    throw;
+  }
   slots_.set(slot, id);
   // Keep the load below 1/2 so that probes stay short.
   if (2 * size() > slots_.slots()) {
     slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); });
     ++generation_;
   }
+  sync_view();
   return {id, true};
 }
 
@@ -495,13 +538,16 @@ std::optional<StateId> StateStore::find(std::string_view e) const {
 }
 
 std::optional<StateId> StateStore::find_shared(std::string_view e, Hint* hint) const {
-  const IdTable& table = reading_detached_ ? detached_ : slots_;
-  // The id the probe read, not the slot read again: the inserting thread
-  // may have filled an empty slot since.
-  const auto [slot, id] = table.probe_shared(hash_bytes(e), [&](StateId other) { return encoding(other) == e; });
+  // Everything is read through the view, which the inserting thread does
+  // not write meanwhile.  The id the probe read, not the slot read again:
+  // the inserting thread may have filled an empty slot since.
+  const ReaderView& v = view_;
+  const auto [slot, id] = IdTable::probe_shared(v.slots, v.mask, hash_bytes(e),
+                                                [&](StateId other) { return encoding_shared(other) == e; });
   if (id != IdTable::kEmpty) return id;
-  // A hint in the detached table is stale by construction.
-  if (hint != nullptr) *hint = Hint{slot, reading_detached_ ? Hint{}.generation : generation_};
+  // A hint in the detached table is stale by construction (its generation
+  // in the view).
+  if (hint != nullptr) *hint = Hint{slot, v.generation};
   return std::nullopt;
 }
 
@@ -510,6 +556,7 @@ void StateStore::clear() {
   offsets_.assign(1, 0);
   slots_.reset(0, slots_.slots());
   ++generation_;
+  sync_view();
 }
 
 std::size_t StateStore::slots_for(std::size_t states) const {
@@ -525,6 +572,7 @@ void StateStore::reserve(std::size_t states, std::size_t bytes) {
     slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, slots);
     ++generation_;
   }
+  sync_view();
 }
 
 bool StateStore::detach_table(std::size_t states) {
@@ -539,11 +587,13 @@ bool StateStore::detach_table(std::size_t states) {
   // generation changes now, before any reader runs, so that find_shared()
   // never reads it while it changes.
   ++generation_;
+  sync_view();
   return true;
 }
 
 void StateStore::rebuild_table() {
   assert(reading_detached_ && rebuilt_slots_ > slots_.slots());
+  // The view keeps the detached table: readers read it until drop_detached().
   slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, rebuilt_slots_);
 }
 
@@ -551,6 +601,7 @@ void StateStore::drop_detached() {
   if (!reading_detached_) return;
   reading_detached_ = false;
   detached_.release();
+  sync_view();
 }
 
 void StateStore::reattach_table() {
@@ -559,6 +610,7 @@ void StateStore::reattach_table() {
   detached_ = IdTable();
   reading_detached_ = false;
   ++generation_;
+  sync_view();
 }
 
 bool StateStore::reserve_space(std::size_t states, std::size_t bytes) {
@@ -570,8 +622,10 @@ bool StateStore::reserve_space(std::size_t states, std::size_t bytes) {
       offsets_.reserve(std::max(2 * offsets_.capacity(), offsets_.size() + states));
     }
   } catch (const std::bad_alloc&) {
+    sync_view();
     return false;
   }
+  sync_view();
   return true;
 }
 
@@ -610,6 +664,7 @@ void StateStore::truncate(std::size_t n) {
   ++generation_;
   arena_.resize(offsets_[n]);
   offsets_.resize(n + 1);
+  sync_view();
 }
 
 void StateStore::save(CheckpointWriter& out) const {
@@ -630,12 +685,14 @@ bool StateStore::load(CheckpointReader& in) {
   // while the load exceeds 1/2.
   slots_.reset(size(), 1024);
   ++generation_;
+  sync_view();
   for (StateId id = 0; id < size(); ++id) {
     const std::string_view e = encoding(id);
     const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId other) { return encoding(other) == e; });
     if (slots_.at(slot) != IdTable::kEmpty) return false;
     slots_.set(slot, id);
   }
+  sync_view();
   return true;
 }
 

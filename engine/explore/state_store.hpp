@@ -90,6 +90,10 @@ std::size_t coordinate_bits(const Configuration& c);
 class StateStore {
 public:
   StateStore();
+  StateStore(const StateStore& o);
+  StateStore(StateStore&& o) noexcept;
+  StateStore& operator=(StateStore o) noexcept;
+  ~StateStore() = default;
   /// The id of `encoding`, inserted (with the next id) when new; `second` is
   /// true when it was inserted.  Amortised O(length).
   std::pair<StateId, bool> insert(std::string_view encoding);
@@ -160,6 +164,13 @@ public:
   std::string_view encoding(StateId id) const {
     return {reinterpret_cast<const char*>(arena_.data()) + offsets_[id], offsets_[id + 1] - offsets_[id]};
   }
+  /// encoding() for a thread other than the one inserting, under the
+  /// conditions of find_shared(), for a state it has found or that was
+  /// stored before.
+  std::string_view encoding_shared(StateId id) const {
+    const std::uint64_t* offsets = view_.offsets;
+    return {reinterpret_cast<const char*>(view_.arena) + offsets[id], offsets[id + 1] - offsets[id]};
+  }
   std::size_t size() const { return offsets_.size() - 1; }
   /// Bytes held by the store, for reports: the arena and the offsets
   /// written (their reserved rest is address space only) and the table.
@@ -190,6 +201,9 @@ private:
   /// Where a probe for `e` starts: the hint's slot when it is current.
   std::size_t start_slot(std::string_view e, const Hint& hint) const;
   std::pair<StateId, bool> insert_at(std::string_view e, std::size_t slot);
+  /// Brings view_ up to date; writes it only where it changed.
+  void sync_view();
+  void swap(StateStore& o) noexcept;
   std::vector<std::uint8_t> arena_;
   /// Incremented whenever a state may move or vanish in the table (it
   /// grows, states are removed): a Hint of another generation is stale.
@@ -201,6 +215,21 @@ private:
   std::size_t rebuilt_slots_ = 0;
   std::vector<std::uint64_t> offsets_;
   IdTable slots_;  ///< the ids, hashed by their encodings
+  /// What find_shared() and encoding_shared() read, on cache lines of
+  /// their own.  The headers of the vectors above share lines with the
+  /// ends that every insert() writes, so a reader on another core that
+  /// read the data pointers there missed its cache at each lookup while
+  /// the owner inserted (docs/performance.md, "Parallel search").  The
+  /// pointers change only when a buffer moves or the table read changes,
+  /// which never happens while find_shared() runs.
+  struct alignas(64) ReaderView {
+    const std::uint8_t* arena = nullptr;
+    const std::uint64_t* offsets = nullptr;
+    const std::uint32_t* slots = nullptr;
+    std::size_t mask = 0;
+    std::uint64_t generation = 0;  ///< of the hints a miss gives
+  };
+  ReaderView view_;
 };
 
 }  // namespace ascat
