@@ -501,9 +501,13 @@ void Explorer::start_next_batch(StateId first, const Probe& probe, const Paralle
   // rebuild and then the commit run on this thread, so the batch is made
   // long enough to keep the others busy meanwhile: a rebuild rehashes every
   // stored state (tens of nanoseconds each), an expansion takes
-  // microseconds, so a thirty-second of the store per thread is enough.
+  // microseconds, so a thirty-second of the store per thread is enough --
+  // up to sixteen batches' worth, since the workers' buffers keep the
+  // capacity of the longest batch (at 2 * 10^7 states a thirty-second held
+  // 0.9 GiB of buffers, against a peak of 1.8 GiB for one thread).
   const bool detached = store_.detach_table(room);
-  pool_->start(store_, first, detached ? batch_end(first, probe, store_.size() / 32 * parallel_.threads) : last, *monitor_, goal);
+  const std::size_t longer = std::min(store_.size() / 32, 16 * parallel_.batch_per_thread) * parallel_.threads;
+  pool_->start(store_, first, detached ? batch_end(first, probe, longer) : last, *monitor_, goal);
   if (!detached) return;
   try {
     store_.rebuild_table();
