@@ -502,11 +502,12 @@ void Explorer::start_next_batch(StateId first, const Probe& probe, const Paralle
   // long enough to keep the others busy meanwhile: a rebuild rehashes every
   // stored state (tens of nanoseconds each), an expansion takes
   // microseconds, so a thirty-second of the store per thread is enough --
-  // up to sixteen batches' worth, since the workers' buffers keep the
+  // up to four batches' worth, since the workers' buffers keep the
   // capacity of the longest batch (at 2 * 10^7 states a thirty-second held
-  // 0.9 GiB of buffers, against a peak of 1.8 GiB for one thread).
+  // 0.9 GiB of buffers, against a peak of 1.8 GiB for one thread; four
+  // batches cover the rebuilds of up to about 10^6 states).
   const bool detached = store_.detach_table(room);
-  const std::size_t longer = std::min(store_.size() / 32, 16 * parallel_.batch_per_thread) * parallel_.threads;
+  const std::size_t longer = std::min(store_.size() / 32, 4 * parallel_.batch_per_thread) * parallel_.threads;
   pool_->start(store_, first, detached ? batch_end(first, probe, longer) : last, *monitor_, goal);
   if (!detached) return;
   try {
