@@ -51,18 +51,13 @@ public:
   }
 
   /// probe() for a reader on another thread than the one that calls
-  /// set(): each slot is read with acquire order, so the key of an id it
-  /// sees is seen whole.  Returns the slot and the id read there (kEmpty
-  /// when the probe ended at an empty slot): the slot itself may be filled
-  /// by then.  Precondition: the table does not grow (and no id is erased)
-  /// meanwhile.
-  template <class Eq>
-  std::pair<std::size_t, std::uint32_t> probe_shared(std::uint64_t hash, Eq eq) const {
-    return probe_shared(slots_.data(), slots_.size() - 1, hash, eq);
-  }
-  /// The same over the slots `slots` of a table of `mask` + 1 slots (its
-  /// data() and mask()), for a reader that keeps those two where the
-  /// writer's thread does not write (StateStore's reader view).
+  /// set(), over the slots `slots` of a table of `mask` + 1 slots (its
+  /// data() and mask(), which the reader keeps where the writer's thread
+  /// does not write: StateStore's reader view).  Each slot is read with
+  /// acquire order, so the key of an id it sees is seen whole.  Returns the
+  /// slot and the id read there (kEmpty when the probe ended at an empty
+  /// slot): the slot itself may be filled by then.  Precondition: the table
+  /// does not grow (and no id is erased) meanwhile.
   template <class Eq>
   static std::pair<std::size_t, std::uint32_t> probe_shared(const std::uint32_t* slots, std::size_t mask,
                                                             std::uint64_t hash, Eq eq) {

@@ -685,6 +685,7 @@ bool StateStore::load(CheckpointReader& in) {
   // while the load exceeds 1/2.
   slots_.reset(size(), 1024);
   ++generation_;
+  // Before the checks below, which may return with the store as it is now.
   sync_view();
   for (StateId id = 0; id < size(); ++id) {
     const std::string_view e = encoding(id);
@@ -692,7 +693,6 @@ bool StateStore::load(CheckpointReader& in) {
     if (slots_.at(slot) != IdTable::kEmpty) return false;
     slots_.set(slot, id);
   }
-  sync_view();
   return true;
 }
 
