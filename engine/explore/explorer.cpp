@@ -122,16 +122,6 @@ void Explorer::index_values() {
   for (std::size_t i = 0; i < graph_.value_pairs.size(); ++i) pair_ids_.emplace(graph_.value_pairs[i], static_cast<std::uint32_t>(i));
 }
 
-namespace {
-
-std::uint64_t pack_permutation(const std::uint16_t* p, std::size_t n) {
-  std::uint64_t code = 0;
-  for (std::size_t i = 0; i < n; ++i) code |= static_cast<std::uint64_t>(p[i]) << (4 * i);
-  return code;
-}
-
-}  // namespace
-
 std::uint32_t Explorer::permutation_id(const std::uint16_t* p) {
   const auto it = permutation_ids_.find(pack_permutation(p, robots_));
   if (it != permutation_ids_.end()) return it->second;
@@ -588,13 +578,7 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
       }
     }
     stats_.max_depth_reached = std::max(stats_.max_depth_reached, depth);
-    if (st.action_end > st.action_begin) {
-      // The state's targets are one range of the worker's buffers.
-      const BatchAction& last = wk.actions[st.action_end - 1];
-      admit_actions(st.action_end - st.action_begin,
-                    last.target_begin + last.count - wk.actions[st.action_begin].target_begin);
-    }
-    for (std::size_t a = st.action_begin; a < st.action_end; ++a) commit_action(wk, wk.actions[a]);
+    if (st.action_end > st.action_begin) commit_actions(wk, st);
     stats_.dropped += st.dropped;
     work_.integer_states += st.integer ? 1 : 0;
     work_.exact_fallbacks += st.fallbacks;
@@ -623,26 +607,44 @@ std::uint32_t Explorer::global_value(ParallelExpander::Buffers& w, std::uint32_t
   return g;
 }
 
-void Explorer::commit_action(ParallelExpander::Buffers& w, const BatchAction& a) {
-  for (std::uint64_t t = a.target_begin; t < a.target_begin + a.count; ++t) {
-    StateId id = w.targets[t];
-    if ((id & ParallelExpander::kProvisional) != 0) id = w.resolved[id & ~ParallelExpander::kProvisional];
-    graph_.targets.push_back(id);
-    graph_.target_probability.push_back(global_value(w, w.target_values[t]));
-    if (graph_.robot_symmetry) graph_.target_permutation.push_back(permutation_id(w.positions.data() + t * robots_));
+std::uint32_t Explorer::global_permutation(ParallelExpander::Buffers& w, std::uint32_t local) {
+  // As global_value(): asked in the order record() asks permutation_id().
+  std::uint32_t& g = w.global_permutation[local];
+  if (g == ParallelExpander::kNoValue) g = permutation_id(w.permutations.data() + std::size_t{local} * robots_);
+  return g;
+}
+
+void Explorer::commit_actions(ParallelExpander::Buffers& w, const BatchState& st) {
+  admit_actions(st.action_end - st.action_begin, st.target_end - st.target_begin);
+  graph_.actions.insert(graph_.actions.end(), w.actions.begin() + static_cast<std::ptrdiff_t>(st.action_begin),
+                        w.actions.begin() + static_cast<std::ptrdiff_t>(st.action_end));
+  // The values, pairs and permutations are mapped in the order record()
+  // meets them -- each action's targets, then its escape and coins -- so
+  // that the graph's tables list them in the order of a one-thread search.
+  // (Appending element by element is cheaper here than growing each array
+  // once per state: a state has a few targets, and a resize is a call.)
+  std::size_t t = st.target_begin;
+  for (std::size_t a = st.action_begin; a < st.action_end; ++a) {
+    for (const std::size_t end = w.action_ends[a]; t < end; ++t) {
+      StateId id = w.targets[t];
+      if ((id & ParallelExpander::kProvisional) != 0) id = w.resolved[id & ~ParallelExpander::kProvisional];
+      graph_.targets.push_back(id);
+      graph_.target_probability.push_back(global_value(w, w.target_values[t]));
+      if (graph_.robot_symmetry) graph_.target_permutation.push_back(global_permutation(w, w.target_permutations[t]));
+    }
+    // A pair met before has its two values in the graph's table already, so
+    // skipping them keeps the table's order that of one thread.
+    std::uint32_t& pair = w.global_pair[w.action_pairs[a]];
+    if (pair == ParallelExpander::kNoValue) {
+      const ParallelExpander::Buffers::LocalPair& lp = w.pairs[w.action_pairs[a]];
+      const std::uint32_t escape_id = lp.escape ? global_value(w, lp.escape_value) : 0;
+      pair = pair_id({escape_id, global_value(w, lp.coins_value)});
+    }
+    graph_.action_values.push_back(pair);
+    graph_.target_begin.push_back(static_cast<GraphOffset>(graph_.targets.size()));
   }
-  graph_.actions.push_back(ActionInfo{a.robot, a.compute, a.escape});
-  // A pair met before has its two values in the graph's table already, so
-  // skipping them keeps the table's order that of one thread.
-  std::uint32_t& pair = w.global_pair[a.pair];
-  if (pair == ParallelExpander::kNoValue) {
-    const std::uint32_t escape_id = a.escape ? global_value(w, a.escape_value) : 0;
-    pair = pair_id({escape_id, global_value(w, a.coins_value)});
-  }
-  graph_.action_values.push_back(pair);
-  graph_.target_begin.push_back(static_cast<GraphOffset>(graph_.targets.size()));
-  stats_.transitions += a.outcomes;
-  if (a.truncated) ++stats_.truncated_actions;
+  stats_.transitions += st.outcomes;
+  stats_.truncated_actions += st.truncated;
 }
 
 std::optional<StopReason> Explorer::run_probe(const Probe& probe) {

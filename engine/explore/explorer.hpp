@@ -187,11 +187,14 @@ private:
   /// which drops exactly the successors a one-thread search drops, and the
   /// batch ends.
   std::optional<StopReason> commit_state(const Goal& goal, bool& fallback);
-  /// Appends one action of a worker's batch to the graph and the
-  /// statistics.  Precondition: admit_actions() admitted it.
-  void commit_action(ParallelExpander::Buffers& w, const BatchAction& a);
+  /// Appends the actions of batch state `st`, which worker buffers `w`
+  /// hold, to the graph and the statistics, after admit_actions().  The
+  /// targets that `st` stores must be resolved already.
+  void commit_actions(ParallelExpander::Buffers& w, const BatchState& st);
   /// The graph's value id of worker `w`'s local value `local`.
   std::uint32_t global_value(ParallelExpander::Buffers& w, std::uint32_t local);
+  /// The graph's permutation id of worker `w`'s local permutation `local`.
+  std::uint32_t global_permutation(ParallelExpander::Buffers& w, std::uint32_t local);
   /// Runs the probe on the graph so far: the stop it ends with, if any.
   std::optional<StopReason> run_probe(const Probe& probe);
   /// Checkpoint, progress line and analysis reserve, between two states.

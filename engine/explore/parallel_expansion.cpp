@@ -37,20 +37,37 @@ std::uint32_t ParallelExpander::Buffers::local_pair(bool escape, std::uint32_t e
     if (id == kNoValue) {
       id = static_cast<std::uint32_t>(global_pair.size());
       global_pair.push_back(kNoValue);
+      pairs.push_back({false, 0, coins_value});
     }
     return id;
   }
-  const std::uint64_t key = (std::uint64_t{escape ? escape_value + 1 : 0} << 32) | coins_value;
+  const std::uint64_t key = (std::uint64_t{escape_value + 1} << 32) | coins_value;
   const auto [it, inserted] = pair_ids.emplace(key, static_cast<std::uint32_t>(global_pair.size()));
-  if (inserted) global_pair.push_back(kNoValue);
+  if (inserted) {
+    global_pair.push_back(kNoValue);
+    pairs.push_back({true, escape_value, coins_value});
+  }
+  return it->second;
+}
+
+std::uint32_t ParallelExpander::Buffers::local_permutation(const std::uint16_t* p, std::size_t robots) {
+  // A game has few distinct permutations (at most robots!), and a state's
+  // successors mostly share one: the map is small and stays in the cache.
+  const auto [it, inserted] = permutation_ids.emplace(pack_permutation(p, robots), static_cast<std::uint32_t>(global_permutation.size()));
+  if (inserted) {
+    global_permutation.push_back(kNoValue);
+    permutations.insert(permutations.end(), p, p + robots);
+  }
   return it->second;
 }
 
 void ParallelExpander::Buffers::clear_batch() {
   actions.clear();
+  action_ends.clear();
+  action_pairs.clear();
   targets.clear();
   target_values.clear();
-  positions.clear();
+  target_permutations.clear();
   created.clear();
   created_collision.clear();
   created_hint.clear();
@@ -135,9 +152,14 @@ void ParallelExpander::run_worker(std::size_t w, Batch& b) {
 }
 
 void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_t w, StateId s) {
+  // The worker that expands a state initialises its record: a record
+  // cleared by the caller's thread at the start of the batch would be a
+  // line of that thread's cache that this one must take over.
   BatchState& st = b.states[s - b.first];
+  st = BatchState{};
   st.worker = static_cast<std::uint32_t>(w);
   st.action_begin = out.actions.size();
+  st.target_begin = out.targets.size();
   st.created_begin = out.created.size();
   const std::size_t integer_before = wk.work.integer_states, fallbacks_before = wk.work.exact_fallbacks;
   const StateStore& store = *b.store;
@@ -175,13 +197,12 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   Configuration exact_parent;
   const bool with_goal = b.goal != nullptr && *b.goal;
   const auto record = [&](const ActionRecord& a) {
-    BatchAction ba;
-    ba.robot = static_cast<std::uint16_t>(a.robot);
-    ba.compute = a.compute;
-    ba.truncated = a.truncated;
-    ba.escape = a.truncated;
-    ba.outcomes = static_cast<std::uint32_t>(a.count);
-    ba.target_begin = out.targets.size();
+    ActionInfo info;
+    info.robot = static_cast<std::uint16_t>(a.robot);
+    info.compute = a.compute;
+    info.escape = a.truncated;
+    st.outcomes += a.count;
+    st.truncated += a.truncated ? 1 : 0;
     // The escaping mass exactly as the sequential search computes it: the
     // residual plus every dropped successor's probability.
     std::optional<Rational> escape;
@@ -189,7 +210,7 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
     for (std::size_t i = 0; i < a.count; ++i) {
       if (a.targets[i]) {
         out.targets.push_back(*a.targets[i]);
-        if (a.positions != nullptr) out.positions.insert(out.positions.end(), a.positions + i * robots_, a.positions + (i + 1) * robots_);
+        if (a.positions != nullptr) out.target_permutations.push_back(out.local_permutation(a.positions + i * robots_, robots_));
         // Mapped by the integer path's ids when it has them: comparing
         // rationals in a map costs more than the rest of the successor.
         out.target_values.push_back(a.value_table != 0 ? out.integer_values.get(a.value_table, a.probability_ids[i], [&] {
@@ -197,21 +218,22 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
         })
                                                        : out.local_value(*a.probabilities[i]));
       } else {
-        ba.escape = true;
+        info.escape = true;
         if (!escape) escape = Rational(0);
         *escape += *a.probabilities[i];
         ++st.dropped;
       }
     }
-    ba.count = static_cast<std::uint32_t>(out.targets.size() - ba.target_begin);
-    if (escape) ba.escape_value = out.local_value(*escape);
+    const std::uint32_t escape_value = escape ? out.local_value(*escape) : 0;
+    std::uint32_t coins_value = 0;
     if (a.value_table != 0) {
-      ba.coins_value = out.integer_values.get(a.value_table, a.coins_id, [&] { return out.local_value(*a.coins); });
+      coins_value = out.integer_values.get(a.value_table, a.coins_id, [&] { return out.local_value(*a.coins); });
     } else {
-      ba.coins_value = out.local_value(a.coins != nullptr ? *a.coins : Rational(0));
+      coins_value = out.local_value(a.coins != nullptr ? *a.coins : Rational(0));
     }
-    ba.pair = out.local_pair(ba.escape, ba.escape_value, ba.coins_value);
-    out.actions.push_back(ba);
+    out.actions.push_back(info);
+    out.action_ends.push_back(out.targets.size());
+    out.action_pairs.push_back(out.local_pair(info.escape, escape_value, coins_value));
     if (!with_goal || st.goal || a.exact == nullptr) return;
     if (parent == nullptr) {
       exact_parent = decode_configuration(store.encoding_shared(s), robots_);
@@ -223,6 +245,7 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   generator_.expand(store.encoding_shared(s), robots_, id_of, with_goal, wk.work,
                     [r = &record](const ActionRecord& a) { (*r)(a); });
   st.action_end = out.actions.size();
+  st.target_end = out.targets.size();
   st.created_end = out.created.size();
   st.integer = wk.work.integer_states != integer_before;
   st.fallbacks = wk.work.exact_fallbacks - fallbacks_before;
@@ -240,7 +263,8 @@ void ParallelExpander::start(const StateStore& store, StateId first, StateId las
   b.stored = store.size();
   b.monitor = &monitor;
   b.goal = goal;
-  b.states.assign(last - first, BatchState{});
+  // Each record is written by the worker that expands its state.
+  if (b.states.size() < last - first) b.states.resize(last - first);
   for (auto& out : b.buffers) out->clear_batch();
   std::fill(b.stops.begin(), b.stops.end(), std::nullopt);
   std::fill(b.errors.begin(), b.errors.end(), nullptr);
@@ -304,6 +328,7 @@ void ParallelExpander::forget_value_ids() {
     for (auto& out : b.buffers) {
       std::fill(out->global_value.begin(), out->global_value.end(), kNoValue);
       std::fill(out->global_pair.begin(), out->global_pair.end(), kNoValue);
+      std::fill(out->global_permutation.begin(), out->global_permutation.end(), kNoValue);
     }
   }
 }
@@ -335,9 +360,11 @@ void ParallelExpander::release_worker(std::size_t w) {
   for (Batch& b : batches_) {
     Buffers& out = *b.buffers[w];
     out.actions = {};
+    out.action_ends = {};
+    out.action_pairs = {};
     out.targets = {};
     out.target_values = {};
-    out.positions = {};
+    out.target_permutations = {};
     out.created = StateStore();
     out.created_collision = {};
     out.created_hint = {};

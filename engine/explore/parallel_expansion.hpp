@@ -11,6 +11,7 @@
 /// the game graph or the store is touched here.  A batch runs in the
 /// background while the explorer commits the one before it.
 
+#include "engine/analysis/game_graph.hpp"
 #include "engine/explore/next_state_generator.hpp"
 #include "engine/explore/state_store.hpp"
 #include "engine/io/monitor.hpp"
@@ -44,26 +45,21 @@ struct ParallelOptions {
 /// The number of threads of this machine (at least 1).
 std::size_t hardware_threads();
 
-/// One action of an expanded state as a worker recorded it: its targets are
-/// [target_begin, target_begin + count) of the worker's `targets` and
-/// `target_values`.
-struct BatchAction {
-  std::uint16_t robot = 0;
-  bool compute = false;
-  bool truncated = false;  ///< the distribution was cut by Expansion::max_outcomes
-  bool escape = false;     ///< truncated, or a successor was dropped
-  std::uint32_t outcomes = 0;  ///< outcomes of the action, dropped ones included
-  std::uint32_t count = 0;     ///< targets kept (the outcomes not dropped)
-  std::uint32_t escape_value = 0;  ///< local value id of the escaping mass (when `escape`)
-  std::uint32_t coins_value = 0;   ///< local value id of the expected coins
-  std::uint32_t pair = 0;          ///< local id of the pair (escape, coins)
-  std::uint64_t target_begin = 0;
-};
+/// A permutation of `n` robots (n <= 16) as one number, 4 bits per robot:
+/// the key under which the explorer and the workers find its id.
+inline std::uint64_t pack_permutation(const std::uint16_t* p, std::size_t n) {
+  std::uint64_t code = 0;
+  for (std::size_t i = 0; i < n; ++i) code |= static_cast<std::uint64_t>(p[i]) << (4 * i);
+  return code;
+}
 
 /// What a worker recorded of one state of the batch.
 struct BatchState {
   std::uint32_t worker = 0;
   std::size_t action_begin = 0, action_end = 0;    ///< in the worker's `actions`
+  std::size_t target_begin = 0, target_end = 0;    ///< in the worker's `targets`
+  std::size_t outcomes = 0;                        ///< of its actions, dropped ones included
+  std::size_t truncated = 0;                       ///< actions whose distribution was cut by Expansion::max_outcomes
   std::size_t created_begin = 0, created_end = 0;  ///< the worker's provisional ids first met here
   std::size_t dropped = 0;                         ///< successors dropped (too large)
   bool integer = false;                            ///< the integer path expanded it
@@ -114,13 +110,18 @@ public:
   /// What one thread recorded while it expanded a batch.  A thread has two
   /// sets, used by alternate batches, so that the explorer commits one
   /// batch from one set while the next batch is written into the other.
-  struct Buffers {
-    std::vector<BatchAction> actions;
+  struct alignas(64) Buffers {
+    /// The actions, in the graph's own form, so that the commit copies
+    /// them as they are.  Action i's targets end at action_ends[i] in
+    /// `targets`; its pair (escape, coins) is local pair action_pairs[i].
+    std::vector<ActionInfo> actions;
+    std::vector<std::uint64_t> action_ends;
+    std::vector<std::uint32_t> action_pairs;
     std::vector<StateId> targets;              ///< real or provisional ids of the kept targets
     std::vector<std::uint32_t> target_values;  ///< local value ids
-    /// With robot symmetry: `robots` positions per kept target (as
-    /// ActionRecord::positions); empty without.
-    std::vector<std::uint16_t> positions;
+    /// With robot symmetry: the local permutation id of each kept target
+    /// (of its ActionRecord::positions); empty without.
+    std::vector<std::uint32_t> target_permutations;
     StateStore created;                        ///< encodings not found in the store
     std::vector<bool> created_collision;       ///< per created encoding
     std::vector<StateStore::Hint> created_hint;  ///< per created encoding: where its lookup ended
@@ -137,9 +138,21 @@ public:
     /// graph's pair id from `global_pair` instead of searching a map.
     std::unordered_map<std::uint64_t, std::uint32_t> pair_ids;
     std::vector<std::uint32_t> plain_pairs;  ///< by coins value, for the pairs that escape nothing
+    struct LocalPair {
+      bool escape = false;
+      std::uint32_t escape_value = 0;  ///< local value id of the escaping mass (when `escape`)
+      std::uint32_t coins_value = 0;   ///< local value id of the expected coins
+    };
+    std::vector<LocalPair> pairs;  ///< by local pair id
     std::vector<std::uint32_t> global_pair;
+    /// The same for the permutations of robot symmetry: `robots` entries
+    /// per local id, the map from their packed form, the graph's ids.
+    std::vector<std::uint16_t> permutations;
+    std::unordered_map<std::uint64_t, std::uint32_t> permutation_ids;
+    std::vector<std::uint32_t> global_permutation;
     std::uint32_t local_value(const Rational& v);
     std::uint32_t local_pair(bool escape, std::uint32_t escape_value, std::uint32_t coins_value);
+    std::uint32_t local_permutation(const std::uint16_t* p, std::size_t robots);
     void clear_batch();
   };
 
@@ -154,8 +167,8 @@ public:
   std::pair<std::size_t, std::size_t> created() const;
   std::size_t threads() const { return workers_.size(); }
 
-  /// Forgets every worker's mapping of local values to the graph's ids (the
-  /// graph's table was rolled back).  Precondition: no batch in flight.
+  /// Forgets every worker's mapping of local values, pairs and permutations
+  /// to the graph's ids (the graph's tables were rolled back).  Precondition: no batch in flight.
   void forget_value_ids();
   /// Frees the workers' scratch and buffers (after a stop), each thread its
   /// own; keeps threads.  Precondition: no batch in flight.
@@ -163,7 +176,7 @@ public:
 
 private:
   /// One thread's scratch, shared by its batches.
-  struct Worker {
+  struct alignas(64) Worker {
     Workspace work;
     IntegerConfiguration work_scratch;  ///< of the collision test of a created encoding
   };
