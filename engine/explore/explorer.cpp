@@ -274,12 +274,15 @@ std::size_t Explorer::analysis_reserve() const {
 
 std::optional<StateId> Explorer::id_of(const std::string& enc) {
   monitor_->poll();
-  if (auto id = store_.find(enc)) return id;
+  // A new encoding is inserted from where its lookup ended, neither
+  // hashed nor compared again.
+  StateStore::Hint hint;
+  if (auto id = store_.find(StateStore::Key(enc), &hint)) return id;
   if (store_.size() >= limits_.max_states) {
     store_full_ = true;
     return std::nullopt;
   }
-  return insert_state(enc, encoded_collision(enc, robots_, decoded_));
+  return insert_state(enc, encoded_collision(enc, robots_, decoded_), &hint);
 }
 
 void Explorer::project_store(std::size_t states, std::size_t bytes) {

@@ -180,13 +180,15 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
     // keeps that.  So a state keeps its id throughout the batch, which
     // equal actions rely on: they are recognised by their targets' ids.
     // (Once found, a state is found again: the store only grows.)
+    // One hash for both stores.
+    const StateStore::Key key(e);
     StateStore::Hint hint;
-    if (const auto id = l->store.find_shared(e, &hint)) {
+    if (const auto id = l->store.find_shared(key, &hint)) {
       if (*id < l->stored) return id;
-      if (const auto local = l->out.created.find(e)) return kProvisional | *local;
+      if (const auto local = l->out.created.find(key)) return kProvisional | *local;
       return id;
     }
-    const auto [local, inserted] = l->out.created.insert(e);
+    const auto [local, inserted] = l->out.created.insert(key);
     if (inserted) {
       l->out.created_collision.push_back(encoded_collision(e, l->robots, l->scratch));
       l->out.created_hint.push_back(hint);

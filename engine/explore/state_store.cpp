@@ -489,8 +489,10 @@ void StateStore::sync_view() {
 
 std::uint64_t StateStore::hash_of(StateId id) const { return hash_bytes(encoding(id)); }
 
-std::pair<StateId, bool> StateStore::insert(std::string_view e) {
-  return insert_at(e, slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; }));
+StateStore::Key::Key(std::string_view e) : bytes(e), hash(hash_bytes(e)) {}
+
+std::pair<StateId, bool> StateStore::insert(const Key& k) {
+  return insert_at(k.bytes, slots_.probe(k.hash, [&](StateId id) { return encoding(id) == k.bytes; }));
 }
 
 std::size_t StateStore::start_slot(std::string_view e, const Hint& hint) const {
@@ -531,19 +533,20 @@ void StateStore::prefetch(std::string_view e) const { slots_.prefetch(hash_bytes
 
 void StateStore::prefetch(std::string_view e, const Hint& hint) const { slots_.prefetch_slot(start_slot(e, hint)); }
 
-std::optional<StateId> StateStore::find(std::string_view e) const {
-  const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId id) { return encoding(id) == e; });
-  if (slots_.at(slot) == IdTable::kEmpty) return std::nullopt;
-  return slots_.at(slot);
+std::optional<StateId> StateStore::find(const Key& k, Hint* hint) const {
+  const std::size_t slot = slots_.probe(k.hash, [&](StateId id) { return encoding(id) == k.bytes; });
+  if (slots_.at(slot) != IdTable::kEmpty) return slots_.at(slot);
+  if (hint != nullptr) *hint = Hint{slot, generation_};
+  return std::nullopt;
 }
 
-std::optional<StateId> StateStore::find_shared(std::string_view e, Hint* hint) const {
+std::optional<StateId> StateStore::find_shared(const Key& k, Hint* hint) const {
   // Everything is read through the view, which the inserting thread does
   // not write meanwhile.  The id the probe read, not the slot read again:
   // the inserting thread may have filled an empty slot since.
   const ReaderView& v = view_;
-  const auto [slot, id] = IdTable::probe_shared(v.slots, v.mask, hash_bytes(e),
-                                                [&](StateId other) { return encoding_shared(other) == e; });
+  const auto [slot, id] = IdTable::probe_shared(v.slots, v.mask, k.hash,
+                                                [&](StateId other) { return encoding_shared(other) == k.bytes; });
   if (id != IdTable::kEmpty) return id;
   // A hint in the detached table is stale by construction (its generation
   // in the view).

@@ -94,11 +94,13 @@ public:
   StateStore(StateStore&& o) noexcept;
   StateStore& operator=(StateStore o) noexcept;
   ~StateStore() = default;
-  /// The id of `encoding`, inserted (with the next id) when new; `second` is
-  /// true when it was inserted.  Amortised O(length).
-  std::pair<StateId, bool> insert(std::string_view encoding);
-  /// The id of `encoding` when stored.
-  std::optional<StateId> find(std::string_view encoding) const;
+  /// An encoding with its hash: several lookups of one encoding, in one
+  /// store or in several, hash it once.  Cost of the constructor: O(length).
+  struct Key {
+    explicit Key(std::string_view encoding);
+    std::string_view bytes;
+    std::uint64_t hash;
+  };
   /// Where a lookup that found nothing ended, for an insert() of the same
   /// encoding later: that insert then probes on from there instead of
   /// comparing again with every state before it.  Valid while the table
@@ -107,11 +109,22 @@ public:
     std::uint64_t slot = 0;
     std::uint64_t generation = ~std::uint64_t{0};  ///< of the table it was taken in
   };
+  /// The id of `encoding`, inserted (with the next id) when new; `second` is
+  /// true when it was inserted.  Amortised O(length).
+  std::pair<StateId, bool> insert(std::string_view encoding) { return insert(Key(encoding)); }
+  std::pair<StateId, bool> insert(const Key& key);
+  /// The id of `encoding` when stored.  When nothing is found, `hint` (if
+  /// given) says where the probe ended.
+  std::optional<StateId> find(std::string_view encoding) const { return find(Key(encoding)); }
+  std::optional<StateId> find(const Key& key, Hint* hint = nullptr) const;
   /// find() for a thread other than the one inserting, while it inserts
   /// within a reserve(): it sees each state either not yet or whole, and
   /// once it has seen a state it sees it at every later call.  When nothing
   /// is found, `hint` (if given) says where the probe ended.
-  std::optional<StateId> find_shared(std::string_view encoding, Hint* hint = nullptr) const;
+  std::optional<StateId> find_shared(std::string_view encoding, Hint* hint = nullptr) const {
+    return find_shared(Key(encoding), hint);
+  }
+  std::optional<StateId> find_shared(const Key& key, Hint* hint = nullptr) const;
   /// insert() of an encoding that a find_shared() with `hint` did not find:
   /// the same result, with the compares of the part of the probe that the
   /// hint covers skipped (all of them, when no state was stored in between

@@ -444,6 +444,30 @@ TEST(StateStore, AnInsertFromAHintGivesTheIdsOfAPlainInsert) {
   }
 }
 
+TEST(StateStore, AKeyHashesOnceForLookupsInSeveralStoresAndAFindHintsTheInsert) {
+  // The explorer's own lookup: find() with a hint, then the insert from it,
+  // gives the ids of plain inserts; one key serves two stores (a worker's
+  // lookup in the shared store and then in its own).
+  const std::vector<std::string> encodings = some_encodings(5000, 3);
+  StateStore hinted, plain, other;
+  for (std::size_t i = 0; i < encodings.size(); ++i) {
+    const StateStore::Key key(encodings[i]);
+    EXPECT_EQ(key.bytes, encodings[i]);
+    StateStore::Hint hint;
+    ASSERT_FALSE(hinted.find(key, &hint).has_value()) << i;
+    EXPECT_EQ(hinted.insert(encodings[i], hint), plain.insert(encodings[i])) << i;
+    EXPECT_EQ(hinted.find(key), std::optional<StateId>(static_cast<StateId>(i)));
+    if (i % 2 == 0) {
+      EXPECT_EQ(other.insert(key), std::make_pair(static_cast<StateId>(i / 2), true));
+    }
+    EXPECT_EQ(other.find_shared(key).has_value(), i % 2 == 0) << i;
+  }
+  for (std::size_t i = 0; i < encodings.size(); ++i) {
+    EXPECT_EQ(hinted.find(StateStore::Key(encodings[i])), plain.find(encodings[i]));
+    EXPECT_EQ(other.insert(StateStore::Key(encodings[i])).second, i % 2 == 1);
+  }
+}
+
 TEST(StateStore, AReserveKeepsTheArenaAndTheTableInPlace) {
   const std::vector<std::string> enc = some_encodings(5000, 3);
   StateStore st;
