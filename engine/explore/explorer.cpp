@@ -43,7 +43,13 @@ std::size_t bytes_of(std::size_t elements) {
 
 template <class V>
 void Explorer::admit_growth(V& v, std::size_t extra, bool per_state) {
-  if (v.size() + extra <= v.capacity()) return;
+  // The check inline, the growth out of line: the commit of a parallel
+  // batch checks several vectors per state, and they rarely grow.
+  if (v.size() + extra > v.capacity()) grow_vector(v, extra, per_state);
+}
+
+template <class V>
+void Explorer::grow_vector(V& v, std::size_t extra, bool per_state) {
   // A vector that must grow doubles: the new block is what the process
   // will need more (the old one is already resident, and freed after the
   // copy), so that is what the monitor is asked for, before the
@@ -537,16 +543,22 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
         store_.prefetch(wa.created.encoding(static_cast<StateId>(i)), wa.created_hint[i]);
       }
     }
-    wk.resolved.resize(st.created_end, ParallelExpander::kProvisional);
-    // Every state this one stores is one deeper than it.
-    const std::size_t depth = depth_of(cursor_);
+    // Every state this one stores is one deeper than it.  The cursor's
+    // depth is that of the state before it nearly always.
+    if (commit_depth_ + 1 >= level_begin_.size() || cursor_ < level_begin_[commit_depth_] ||
+        cursor_ >= level_begin_[commit_depth_ + 1]) {
+      commit_depth_ = depth_of(cursor_);
+    }
+    const std::size_t depth = commit_depth_;
     const std::size_t created = st.created_end - st.created_begin;
     if (created > 0 && store_.size() + created <= limits_.max_states) {
       // The store has room for all of them: the memory of every insertion
       // is admitted at once, as a one-thread search admits it one by one (a
       // state that does not fit is rolled back either way).
-      std::size_t bytes = 0;
-      for (std::size_t i = st.created_begin; i < st.created_end; ++i) bytes += wk.created.encoding(static_cast<StateId>(i)).size();
+      // The encodings are consecutive in the worker's arena.
+      const std::string_view front = wk.created.encoding(static_cast<StateId>(st.created_begin));
+      const std::string_view back = wk.created.encoding(static_cast<StateId>(st.created_end - 1));
+      const std::size_t bytes = static_cast<std::size_t>(back.data() + back.size() - front.data());
       project_store(created, bytes);
       if (const std::size_t grow = store_.reserve_growth(created, bytes)) monitor_->admit(grow);
       admit_growth(level_begin_, 1);

@@ -210,6 +210,9 @@ private:
   /// the expanded ones).
   template <class V>
   void admit_growth(V& v, std::size_t extra, bool per_state = false);
+  /// The growth of admit_growth(), out of line.
+  template <class V>
+  void grow_vector(V& v, std::size_t extra, bool per_state);
   /// Gives `v` a capacity of at least `needed`, admitted first.
   template <class V>
   void reserve_growth(V& v, std::size_t needed, bool per_state = true);
@@ -250,6 +253,7 @@ private:
   StateId prefetch_end_ = 0;                      ///< the end of the batch being committed
   StateId sequential_until_ = 0;                  ///< states below this are expanded on one thread (a failed batch)
   static constexpr StateId kPrefetchAhead = 6;
+  std::size_t commit_depth_ = 0;                  ///< the cursor's depth at the last commit (a cache of depth_of())
   std::size_t robots_ = 0;
   Workspace work_;  ///< the one worker's scratch
   IntegerConfiguration decoded_;  ///< scratch of id_of()

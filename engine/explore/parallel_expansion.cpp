@@ -294,6 +294,9 @@ std::optional<StopReason> ParallelExpander::finish() {
   wait_helpers();
   in_flight_ = false;
   current_ = flight_;
+  // The explorer resolves each created encoding as it commits; sized here,
+  // once per batch, on the thread that writes it.
+  for (auto& out : b.buffers) out->resolved.assign(out->created.size(), kProvisional);
   b.store = nullptr;
   b.monitor = nullptr;
   for (const std::exception_ptr& e : b.errors) {

@@ -496,7 +496,8 @@ std::pair<StateId, bool> StateStore::insert(const Key& k) {
 }
 
 std::size_t StateStore::start_slot(std::string_view e, const Hint& hint) const {
-  return hint.generation == generation_ ? hint.slot : hash_bytes(e);
+  if (hint.generation == generation_) return hint.slot;
+  return hint.hashed ? hint.hash : hash_bytes(e);
 }
 
 std::pair<StateId, bool> StateStore::insert(std::string_view e, const Hint& hint) {
@@ -512,7 +513,10 @@ std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t s
   if (slots_.at(slot) != IdTable::kEmpty) return {slots_.at(slot), false};
   const auto id = static_cast<StateId>(size());
   try {
-    arena_.insert(arena_.end(), e.begin(), e.end());
+    // As bytes of the arena's own type, so that the copy is one memmove
+    // (from chars it is a loop of conversions).
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(e.data());
+    arena_.insert(arena_.end(), bytes, bytes + e.size());
     offsets_.push_back(arena_.size());
   } catch (...) {
     // The arena may have moved before the offsets failed to grow.
@@ -536,7 +540,7 @@ void StateStore::prefetch(std::string_view e, const Hint& hint) const { slots_.p
 std::optional<StateId> StateStore::find(const Key& k, Hint* hint) const {
   const std::size_t slot = slots_.probe(k.hash, [&](StateId id) { return encoding(id) == k.bytes; });
   if (slots_.at(slot) != IdTable::kEmpty) return slots_.at(slot);
-  if (hint != nullptr) *hint = Hint{slot, generation_};
+  if (hint != nullptr) *hint = Hint{slot, generation_, k.hash, true};
   return std::nullopt;
 }
 
@@ -550,7 +554,7 @@ std::optional<StateId> StateStore::find_shared(const Key& k, Hint* hint) const {
   if (id != IdTable::kEmpty) return id;
   // A hint in the detached table is stale by construction (its generation
   // in the view).
-  if (hint != nullptr) *hint = Hint{slot, v.generation};
+  if (hint != nullptr) *hint = Hint{slot, v.generation, k.hash, true};
   return std::nullopt;
 }
 

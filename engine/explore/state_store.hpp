@@ -108,6 +108,10 @@ public:
   struct Hint {
     std::uint64_t slot = 0;
     std::uint64_t generation = ~std::uint64_t{0};  ///< of the table it was taken in
+    /// The encoding's hash, when a lookup left the hint: an insert from a
+    /// stale hint starts from it instead of hashing again.
+    std::uint64_t hash = 0;
+    bool hashed = false;
   };
   /// The id of `encoding`, inserted (with the next id) when new; `second` is
   /// true when it was inserted.  Amortised O(length).
