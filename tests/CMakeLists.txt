@@ -91,6 +91,7 @@ ascat_test(engine/analysis/strong_components_test.cpp)
 ascat_test(engine/analysis/horizon_probability_test.cpp)
 ascat_test(engine/analysis/expected_cost_test.cpp)
 
+ascat_test(engine/explore/id_table_test.cpp)
 ascat_test(engine/explore/state_store_test.cpp)
 ascat_test(engine/explore/explorer_test.cpp)
 ascat_test(engine/explore/parallel_expansion_test.cpp)

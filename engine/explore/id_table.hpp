@@ -15,12 +15,27 @@
 
 namespace ascat {
 
+/// Whether a table keeps bits of each key's hash beside its id.
+enum class IdTags {
+  none,       ///< the ids are any 32-bit values but kEmpty
+  from_hash,  ///< the caller's ids are below slots()/2 + 1, as a count of entries at load 1/2 is
+};
+
 class IdTable {
 public:
   static constexpr std::uint32_t kEmpty = ~0u;
 
-  /// `slots` must be a power of two.
-  explicit IdTable(std::size_t slots = 64) : slots_(slots, kEmpty) { assert((slots & (slots - 1)) == 0); }
+  /// `slots` must be a power of two.  With IdTags::from_hash, a slot keeps
+  /// the bits of its 32-bit word that the id does not need (above
+  /// log2(slots)) for the high bits of the key's hash: a probe compares
+  /// those first and calls `eq` only for the slots whose bits agree, so
+  /// that most of the other keys are never read.  The ids must then stay
+  /// below slots()/2 + 1 (true of a store that numbers its entries in
+  /// order and keeps the load at most 1/2).
+  explicit IdTable(std::size_t slots = 64, IdTags tags = IdTags::none) : tags_(tags), slots_(slots, kEmpty) {
+    assert((slots & (slots - 1)) == 0);
+    set_id_mask();
+  }
 
   /// Empties the table, with room for `ids` ids at load 1/2 and at least
   /// `min_slots` slots.  Keeps the memory it has when that suffices.
@@ -28,46 +43,54 @@ public:
     std::size_t n = min_slots;
     while (n < 2 * ids) n *= 2;
     slots_.assign(n, kEmpty);
+    set_id_mask();
   }
 
   /// The slot at which the probe for `hash` ends: the slot of the first id
   /// for which `eq(id)` holds, or the empty slot that shows there is none.
-  /// `Eq`: bool(std::uint32_t id).  Cost: O(probe length) calls of `eq`.
+  /// `Eq`: bool(std::uint32_t id).  Cost: O(probe length) calls of `eq`
+  /// (with tags, about one per 2^(32 - log2(slots)) other keys passed).
   template <class Eq>
   std::size_t probe(std::uint64_t hash, Eq eq) const {
-    return probe_at(hash & (slots_.size() - 1), eq);
+    return probe_at(hash, eq, hash & (slots_.size() - 1));
   }
-  /// probe() from `slot` on rather than from the home slot of a hash: for a
+  /// probe() from `slot` on rather than from the home slot of `hash`: for a
   /// key whose probe is known to have passed the slots before `slot`
   /// without meeting it (ids are never moved while none is erased and the
   /// table does not grow).
   template <class Eq>
-  std::size_t probe_at(std::size_t slot, Eq eq) const {
+  std::size_t probe_at(std::uint64_t hash, Eq eq, std::size_t slot) const {
     const std::size_t mask = slots_.size() - 1;
+    const std::uint32_t tag = tag_of(hash, id_mask_);
     for (std::size_t i = slot & mask;; i = (i + 1) & mask) {
-      const std::uint32_t id = slots_[i];
-      if (id == kEmpty || eq(id)) return i;
+      const std::uint32_t e = slots_[i];
+      if (e == kEmpty || (((e ^ tag) & ~id_mask_) == 0 && eq(e & id_mask_))) return i;
     }
   }
 
   /// probe() for a reader on another thread than the one that calls
-  /// set(), over the slots `slots` of a table of `mask` + 1 slots (its
-  /// data() and mask(), which the reader keeps where the writer's thread
-  /// does not write: StateStore's reader view).  Each slot is read with
-  /// acquire order, so the key of an id it sees is seen whole.  Returns the
-  /// slot and the id read there (kEmpty when the probe ended at an empty
-  /// slot): the slot itself may be filled by then.  Precondition: the table
-  /// does not grow (and no id is erased) meanwhile.
+  /// set(), over the slots `slots` of a table of `mask` + 1 slots and ids
+  /// under `id_mask` (its data(), mask() and id_mask(), which the reader
+  /// keeps where the writer's thread does not write: StateStore's reader
+  /// view).  Each slot is read with acquire order, so the key of an id it
+  /// sees is seen whole.  Returns the slot and the id read there (kEmpty
+  /// when the probe ended at an empty slot): the slot itself may be filled
+  /// by then.  Precondition: the table does not grow (and no id is erased)
+  /// meanwhile.
   template <class Eq>
   static std::pair<std::size_t, std::uint32_t> probe_shared(const std::uint32_t* slots, std::size_t mask,
-                                                            std::uint64_t hash, Eq eq) {
+                                                            std::uint32_t id_mask, std::uint64_t hash, Eq eq) {
+    const std::uint32_t tag = tag_of(hash, id_mask);
     for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-      const std::uint32_t id = __atomic_load_n(&slots[i], __ATOMIC_ACQUIRE);
-      if (id == kEmpty || eq(id)) return {i, id};
+      const std::uint32_t e = __atomic_load_n(&slots[i], __ATOMIC_ACQUIRE);
+      if (e == kEmpty) return {i, kEmpty};
+      if (((e ^ tag) & ~id_mask) == 0 && eq(e & id_mask)) return {i, e & id_mask};
     }
   }
   const std::uint32_t* data() const { return slots_.data(); }
   std::size_t mask() const { return slots_.size() - 1; }
+  /// The bits of a slot that hold its id (all of them without tags).
+  std::uint32_t id_mask() const { return id_mask_; }
 
   /// Asks the processor to bring the slot of `hash` into the cache (a probe
   /// soon after then does not wait for memory).  Cost: O(1), no effect on
@@ -80,13 +103,17 @@ public:
   void prefetch_slot(std::size_t slot) const { __builtin_prefetch(&slots_[slot & (slots_.size() - 1)], 1); }
 
   /// The id at `slot` (kEmpty when empty).
-  std::uint32_t at(std::size_t slot) const { return slots_[slot]; }
-  /// Puts `id` into the empty slot that probe() returned, with release
-  /// order: a probe_shared() on another thread that sees `id` also sees
-  /// what the caller wrote of its key before.  (A plain store on x86.)
-  void set(std::size_t slot, std::uint32_t id) {
-    assert(slots_[slot] == kEmpty);
-    __atomic_store_n(&slots_[slot], id, __ATOMIC_RELEASE);
+  std::uint32_t at(std::size_t slot) const {
+    const std::uint32_t e = slots_[slot];
+    return e == kEmpty ? kEmpty : e & id_mask_;
+  }
+  /// Puts `id`, of a key of hash `hash`, into the empty slot that probe()
+  /// returned, with release order: a probe_shared() on another thread that
+  /// sees `id` also sees what the caller wrote of its key before.  (A plain
+  /// store on x86.)
+  void set(std::size_t slot, std::uint32_t id, std::uint64_t hash) {
+    assert(slots_[slot] == kEmpty && (id & ~id_mask_) == 0 && id != id_mask_);
+    __atomic_store_n(&slots_[slot], id | tag_of(hash, id_mask_), __ATOMIC_RELEASE);
   }
 
   /// Doubles the table (or makes it `slots` slots, a larger power of two)
@@ -96,11 +123,13 @@ public:
   void grow(std::uint32_t count, HashOf hash_of, std::size_t slots = 0) {
     assert(slots == 0 || (slots > slots_.size() && (slots & (slots - 1)) == 0));
     slots_.assign(slots != 0 ? slots : 2 * slots_.size(), kEmpty);
+    set_id_mask();
     const std::size_t mask = slots_.size() - 1;
     for (std::uint32_t id = 0; id < count; ++id) {
-      std::size_t i = hash_of(id) & mask;
+      const std::uint64_t hash = hash_of(id);
+      std::size_t i = hash & mask;
       while (slots_[i] != kEmpty) i = (i + 1) & mask;
-      slots_[i] = id;
+      slots_[i] = id | tag_of(hash, id_mask_);
     }
   }
 
@@ -112,14 +141,14 @@ public:
   void erase(std::uint32_t id, HashOf hash_of) {
     const std::size_t mask = slots_.size() - 1;
     std::size_t i = hash_of(id) & mask;
-    while (slots_[i] != id) i = (i + 1) & mask;
+    while (at(i) != id) i = (i + 1) & mask;
     for (std::size_t j = i;;) {
       slots_[i] = kEmpty;
       std::size_t k;
       do {
         j = (j + 1) & mask;
         if (slots_[j] == kEmpty) return;
-        k = hash_of(slots_[j]) & mask;
+        k = hash_of(at(j)) & mask;
         // The entry at j may fill the hole at i unless its home k lies
         // cyclically in ]i, j].
       } while (i <= j ? (i < k && k <= j) : (i < k || k <= j));
@@ -132,9 +161,25 @@ public:
   /// Bytes held, for reports and memory predictions.
   std::size_t bytes() const { return slots_.capacity() * sizeof(std::uint32_t); }
   /// Frees the memory (a state that a limit stopped may have grown it).
-  void release() { std::vector<std::uint32_t>{kEmpty}.swap(slots_); }
+  void release() {
+    std::vector<std::uint32_t>{kEmpty}.swap(slots_);
+    set_id_mask();
+  }
 
 private:
+  /// The hash's bits kept beside an id: the high ones, which the slot
+  /// index (the low ones) does not use.
+  static std::uint32_t tag_of(std::uint64_t hash, std::uint32_t id_mask) {
+    return static_cast<std::uint32_t>(hash >> 32) & ~id_mask;
+  }
+  void set_id_mask() {
+    // ids up to slots/2 need log2(slots) bits; the id_mask itself (all ones
+    // there) is never an id, so no slot word equals kEmpty.
+    id_mask_ = tags_ == IdTags::none || slots_.size() > (std::size_t{1} << 31) ? kEmpty
+                                                                               : static_cast<std::uint32_t>(slots_.size() - 1);
+  }
+  IdTags tags_ = IdTags::none;
+  std::uint32_t id_mask_ = kEmpty;
   std::vector<std::uint32_t> slots_;
 };
 

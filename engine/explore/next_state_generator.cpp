@@ -62,14 +62,15 @@ bool first_of_equal(std::vector<std::uint64_t>& keys, IdTable& table, std::size_
   std::uint64_t h = kFnvBasis;
   for (std::size_t i = at; i < keys.size(); ++i) h = fnv_mix(h, keys[i]);
   const std::size_t len = keys.size() - at;
-  const std::size_t slot = table.probe(finish_hash(h), [&](std::uint32_t other) {
+  const std::uint64_t hash = finish_hash(h);
+  const std::size_t slot = table.probe(hash, [&](std::uint32_t other) {
     return keys[other] == keys[at] && std::equal(keys.begin() + other, keys.begin() + other + len, keys.begin() + at);
   });
   if (table.at(slot) != IdTable::kEmpty) {
     keys.resize(at);
     return false;
   }
-  table.set(slot, static_cast<std::uint32_t>(at));
+  table.set(slot, static_cast<std::uint32_t>(at), hash);
   return true;
 }
 
@@ -254,7 +255,8 @@ std::optional<StateId> NextStateGenerator::patch_id(const IntegerConfiguration& 
   for (const std::int64_t v : {static_cast<std::int64_t>(robot), o.mult, o.l.x, o.l.y, o.d.x, o.d.y}) {
     h = fnv_mix(h, static_cast<std::uint64_t>(v));
   }
-  const std::size_t slot = w.patch_slots.probe(finish_hash(h), [&](std::uint32_t i) {
+  const std::uint64_t hash = finish_hash(h);
+  const std::size_t slot = w.patch_slots.probe(hash, [&](std::uint32_t i) {
     const Workspace::Patch& p = w.patches[i];
     return p.robot == robot && p.outcome.mult == o.mult && p.outcome.l == o.l && p.outcome.d == o.d;
   });
@@ -267,7 +269,7 @@ std::optional<StateId> NextStateGenerator::patch_id(const IntegerConfiguration& 
   const std::optional<StateId> id = successor_id(c, robot, o, id_of, w, &exact);
   w.exact_fallbacks += exact;
   permutation = symmetry_ == RobotSymmetry::robots ? local_permutation(w) : 0;
-  w.patch_slots.set(slot, static_cast<std::uint32_t>(w.patches.size()));
+  w.patch_slots.set(slot, static_cast<std::uint32_t>(w.patches.size()), hash);
   w.patches.push_back({robot, o, id, permutation});
   return id;
 }

@@ -449,7 +449,7 @@ bool decode_integer_configuration(std::string_view b, std::size_t n, IntegerConf
   return true;
 }
 
-StateStore::StateStore() : offsets_{0}, slots_(1024) { sync_view(); }
+StateStore::StateStore() : offsets_{0}, slots_(1024, IdTags::from_hash) { sync_view(); }
 
 StateStore::StateStore(const StateStore& o)
     : arena_(o.arena_), generation_(o.generation_), detached_(o.detached_), reading_detached_(o.reading_detached_),
@@ -484,6 +484,7 @@ void StateStore::sync_view() {
   if (view_.offsets != offsets_.data()) view_.offsets = offsets_.data();
   if (view_.slots != table.data()) view_.slots = table.data();
   if (view_.mask != table.mask()) view_.mask = table.mask();
+  if (view_.id_mask != table.id_mask()) view_.id_mask = table.id_mask();
   if (view_.generation != generation) view_.generation = generation;
 }
 
@@ -492,12 +493,11 @@ std::uint64_t StateStore::hash_of(StateId id) const { return hash_bytes(encoding
 StateStore::Key::Key(std::string_view e) : bytes(e), hash(hash_bytes(e)) {}
 
 std::pair<StateId, bool> StateStore::insert(const Key& k) {
-  return insert_at(k.bytes, slots_.probe(k.hash, [&](StateId id) { return encoding(id) == k.bytes; }));
+  return insert_at(k.bytes, slots_.probe(k.hash, [&](StateId id) { return encoding(id) == k.bytes; }), k.hash);
 }
 
-std::size_t StateStore::start_slot(std::string_view e, const Hint& hint) const {
-  if (hint.generation == generation_) return hint.slot;
-  return hint.hashed ? hint.hash : hash_bytes(e);
+std::size_t StateStore::start_slot(std::uint64_t hash, const Hint& hint) const {
+  return hint.generation == generation_ ? hint.slot : hash;
 }
 
 std::pair<StateId, bool> StateStore::insert(std::string_view e, const Hint& hint) {
@@ -506,10 +506,11 @@ std::pair<StateId, bool> StateStore::insert(std::string_view e, const Hint& hint
   // grown nor lost a state since (the generation says so).  Any state
   // stored since lies at or after the hint's slot, so probing on from
   // there finds `e` if it is stored, or the slot it goes to.
-  return insert_at(e, slots_.probe_at(start_slot(e, hint), [&](StateId id) { return encoding(id) == e; }));
+  const std::uint64_t hash = hint.hashed ? hint.hash : hash_bytes(e);
+  return insert_at(e, slots_.probe_at(hash, [&](StateId id) { return encoding(id) == e; }, start_slot(hash, hint)), hash);
 }
 
-std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t slot) {
+std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t slot, std::uint64_t hash) {
   if (slots_.at(slot) != IdTable::kEmpty) return {slots_.at(slot), false};
   const auto id = static_cast<StateId>(size());
   try {
@@ -523,7 +524,7 @@ std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t s
     sync_view();
     throw;
   }
-  slots_.set(slot, id);
+  slots_.set(slot, id, hash);
   // Keep the load below 1/2 so that probes stay short.
   if (2 * size() > slots_.slots()) {
     slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); });
@@ -535,7 +536,13 @@ std::pair<StateId, bool> StateStore::insert_at(std::string_view e, std::size_t s
 
 void StateStore::prefetch(std::string_view e) const { slots_.prefetch(hash_bytes(e)); }
 
-void StateStore::prefetch(std::string_view e, const Hint& hint) const { slots_.prefetch_slot(start_slot(e, hint)); }
+void StateStore::prefetch(std::string_view e, const Hint& hint) const {
+  if (hint.generation == generation_) {
+    slots_.prefetch_slot(hint.slot);
+  } else {
+    slots_.prefetch_slot(hint.hashed ? hint.hash : hash_bytes(e));
+  }
+}
 
 std::optional<StateId> StateStore::find(const Key& k, Hint* hint) const {
   const std::size_t slot = slots_.probe(k.hash, [&](StateId id) { return encoding(id) == k.bytes; });
@@ -549,7 +556,7 @@ std::optional<StateId> StateStore::find_shared(const Key& k, Hint* hint) const {
   // not write meanwhile.  The id the probe read, not the slot read again:
   // the inserting thread may have filled an empty slot since.
   const ReaderView& v = view_;
-  const auto [slot, id] = IdTable::probe_shared(v.slots, v.mask, k.hash,
+  const auto [slot, id] = IdTable::probe_shared(v.slots, v.mask, v.id_mask, k.hash,
                                                 [&](StateId other) { return encoding_shared(other) == k.bytes; });
   if (id != IdTable::kEmpty) return id;
   // A hint in the detached table is stale by construction (its generation
@@ -587,7 +594,7 @@ bool StateStore::detach_table(std::size_t states) {
   const std::size_t slots = slots_for(size() + states);
   if (slots <= slots_.slots()) return false;
   detached_ = std::move(slots_);
-  slots_ = IdTable();
+  slots_ = IdTable(64, IdTags::from_hash);
   rebuilt_slots_ = slots;
   reading_detached_ = true;
   // Hints taken in the detached table are stale in the rebuilt one; the
@@ -614,7 +621,7 @@ void StateStore::drop_detached() {
 void StateStore::reattach_table() {
   assert(reading_detached_);
   slots_ = std::move(detached_);
-  detached_ = IdTable();
+  detached_ = IdTable(64, IdTags::from_hash);
   reading_detached_ = false;
   ++generation_;
   sync_view();
@@ -696,9 +703,10 @@ bool StateStore::load(CheckpointReader& in) {
   sync_view();
   for (StateId id = 0; id < size(); ++id) {
     const std::string_view e = encoding(id);
-    const std::size_t slot = slots_.probe(hash_bytes(e), [&](StateId other) { return encoding(other) == e; });
+    const std::uint64_t hash = hash_bytes(e);
+    const std::size_t slot = slots_.probe(hash, [&](StateId other) { return encoding(other) == e; });
     if (slots_.at(slot) != IdTable::kEmpty) return false;
-    slots_.set(slot, id);
+    slots_.set(slot, id, hash);
   }
   return true;
 }

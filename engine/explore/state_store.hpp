@@ -215,9 +215,9 @@ private:
   std::uint64_t hash_of(StateId id) const;
   /// The table size that keeps `states` states at load at most 1/2.
   std::size_t slots_for(std::size_t states) const;
-  /// Where a probe for `e` starts: the hint's slot when it is current.
-  std::size_t start_slot(std::string_view e, const Hint& hint) const;
-  std::pair<StateId, bool> insert_at(std::string_view e, std::size_t slot);
+  /// Where the probe for a key of hash `hash` starts: the hint's slot when it is current.
+  std::size_t start_slot(std::uint64_t hash, const Hint& hint) const;
+  std::pair<StateId, bool> insert_at(std::string_view e, std::size_t slot, std::uint64_t hash);
   /// Brings view_ up to date; writes it only where it changed.
   void sync_view();
   void swap(StateStore& o) noexcept;
@@ -227,11 +227,11 @@ private:
   std::uint64_t generation_ = 0;
   /// The table that find_shared() reads while the store's own is rebuilt
   /// (detach_table()), and the size of the rebuilt one.
-  IdTable detached_;
+  IdTable detached_{64, IdTags::from_hash};
   bool reading_detached_ = false;
   std::size_t rebuilt_slots_ = 0;
   std::vector<std::uint64_t> offsets_;
-  IdTable slots_;  ///< the ids, hashed by their encodings
+  IdTable slots_{64, IdTags::from_hash};  ///< the ids, hashed by their encodings, with bits of the hash
   /// What find_shared() and encoding_shared() read, on cache lines of
   /// their own.  The headers of the vectors above share lines with the
   /// ends that every insert() writes, so a reader on another core that
@@ -244,6 +244,7 @@ private:
     const std::uint64_t* offsets = nullptr;
     const std::uint32_t* slots = nullptr;
     std::size_t mask = 0;
+    std::uint32_t id_mask = IdTable::kEmpty;
     std::uint64_t generation = 0;  ///< of the hints a miss gives
   };
   ReaderView view_;
