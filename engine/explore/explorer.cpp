@@ -636,8 +636,8 @@ void Explorer::commit_actions(ParallelExpander::Buffers& w, const BatchState& st
   // The values, pairs and permutations are mapped in the order record()
   // meets them -- each action's targets, then its escape and coins -- so
   // that the graph's tables list them in the order of a one-thread search.
-  // (Appending element by element is cheaper here than growing each array
-  // once per state: a state has a few targets, and a resize is a call.)
+  // (Growing each array once per state and writing through pointers
+  // executes no fewer instructions: a state has a few targets.)
   std::size_t t = st.target_begin;
   for (std::size_t a = st.action_begin; a < st.action_end; ++a) {
     for (const std::size_t end = w.action_ends[a]; t < end; ++t) {
