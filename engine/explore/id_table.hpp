@@ -2,10 +2,12 @@
 /// \file id_table.hpp
 /// One open-addressing hash table of 32-bit ids for every lookup of the
 /// explorer: the state store, and the per-state memos of the successor
-/// generator (equal patches, equal actions).  The table holds ids only; the
-/// keys live in the caller's arena or pool, and the caller's hash and
-/// equality say what an id stands for.  Linear probing over a power-of-two
-/// number of slots; the caller keeps the load at most 1/2 (grow()).
+/// generator (equal patches, equal actions).  The table holds ids (and, for
+/// the store, high bits of each key's hash in the bits an id does not need:
+/// IdTags); the keys live in the caller's arena or pool, and the caller's
+/// hash and equality say what an id stands for.  Linear probing over a
+/// power-of-two number of slots; the caller keeps the load at most 1/2
+/// (grow()).
 
 #include <cassert>
 #include <cstddef>
