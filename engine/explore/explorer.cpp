@@ -566,13 +566,14 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
       reserve_growth(graph_.explored, store_.size() + created);
       reserve_growth(graph_.action_begin, store_.size() + created + 1);
       for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
-        // One probe of the store finds the encoding (a state before this
-        // one in the batch stored it) or stores it.
+        // One probe of the store finds the encoding (stored before the
+        // batch, when a helper expanded this state, or by a state before
+        // this one in the batch) or stores it.
         const auto [id, inserted] = store_.insert(wk.created.encoding(static_cast<StateId>(i)), wk.created_hint[i]);
         wk.resolved[i] = id;
         if (!inserted) continue;
         if (depth + 1 == level_begin_.size()) level_begin_.push_back(id);
-        graph_.collision.push_back(wk.created_collision[i]);
+        graph_.collision.push_back(encoded_collision(wk.created.encoding(static_cast<StateId>(i)), robots_, decoded_));
       }
     } else {
       for (std::size_t i = st.created_begin; i < st.created_end; ++i) {
@@ -589,7 +590,7 @@ std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallbac
           fallback = true;
           return expand_next(goal);
         }
-        wk.resolved[i] = insert_state(enc, wk.created_collision[i], &wk.created_hint[i]);
+        wk.resolved[i] = insert_state(enc, encoded_collision(enc, robots_, decoded_), &wk.created_hint[i]);
       }
     }
     stats_.max_depth_reached = std::max(stats_.max_depth_reached, depth);

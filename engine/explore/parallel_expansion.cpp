@@ -69,7 +69,6 @@ void ParallelExpander::Buffers::clear_batch() {
   target_values.clear();
   target_permutations.clear();
   created.clear();
-  created_collision.clear();
   created_hint.clear();
   resolved.clear();
 }
@@ -165,13 +164,20 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   const StateStore& store = *b.store;
   // One pointer captured, so that the std::function holds the lambda
   // without allocating (it is built once per state).
+  // Only the committing thread's worker looks successors up in the store:
+  // it probes the table it writes itself, lines of its own cache.  A
+  // helper's probe would read slots and states that the committing core
+  // has just written, each a transfer of a line between the cores -- on
+  // this kind of machine the costliest access of the search, far costlier
+  // than the probe the commit then makes instead (docs/performance.md,
+  // "Parallel search").  So a helper gives every successor a provisional
+  // id and leaves the lookup to the commit.
   struct Lookup {
     const StateStore& store;
     Buffers& out;
-    IntegerConfiguration& scratch;
-    std::size_t robots;
     std::size_t stored;
-  } lookup{store, out, wk.work_scratch, robots_, b.stored};
+    bool probe_store;
+  } lookup{store, out, b.stored, w == 0};
   const IdOf id_of = [l = &lookup](const std::string& e) -> std::optional<StateId> {
     poll_stop();
     // The explorer may be committing the batch before this one meanwhile,
@@ -182,17 +188,16 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
     // (Once found, a state is found again: the store only grows.)
     // One hash for both stores.
     const StateStore::Key key(e);
-    StateStore::Hint hint;
-    if (const auto id = l->store.find_shared(key, &hint)) {
-      if (*id < l->stored) return id;
-      if (const auto local = l->out.created.find(key)) return kProvisional | *local;
-      return id;
+    StateStore::Hint hint = StateStore::Hint::of(key);
+    if (l->probe_store) {
+      if (const auto id = l->store.find_shared(key, &hint)) {
+        if (*id < l->stored) return id;
+        if (const auto local = l->out.created.find(key)) return kProvisional | *local;
+        return id;
+      }
     }
     const auto [local, inserted] = l->out.created.insert(key);
-    if (inserted) {
-      l->out.created_collision.push_back(encoded_collision(e, l->robots, l->scratch));
-      l->out.created_hint.push_back(hint);
-    }
+    if (inserted) l->out.created_hint.push_back(hint);
     return kProvisional | local;
   };
   const Configuration* parent = nullptr;
@@ -371,7 +376,6 @@ void ParallelExpander::release_worker(std::size_t w) {
     out.target_values = {};
     out.target_permutations = {};
     out.created = StateStore();
-    out.created_collision = {};
     out.created_hint = {};
     out.resolved = {};
   }

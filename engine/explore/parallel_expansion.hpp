@@ -3,7 +3,9 @@
 /// The parallel half of the explorer: several workers expand a batch of
 /// stored states at once, against a store that meanwhile only grows, into
 /// room made for it beforehand.
-/// A successor already stored gets its id; one not yet stored gets a
+/// The committing thread's worker looks each successor up in the store,
+/// and one already stored gets its id; every other successor -- all those
+/// of the helper threads, which never read the store's table -- gets a
 /// provisional id, one per distinct encoding and worker, which the explorer
 /// resolves afterwards, state by state in id order, exactly as a sequential
 /// search numbers new states (docs/explorer.md, "Parallel search").  The
@@ -122,8 +124,7 @@ public:
     /// With robot symmetry: the local permutation id of each kept target
     /// (of its ActionRecord::positions); empty without.
     std::vector<std::uint32_t> target_permutations;
-    StateStore created;                        ///< encodings not found in the store
-    std::vector<bool> created_collision;       ///< per created encoding
+    StateStore created;                        ///< encodings given provisional ids
     std::vector<StateStore::Hint> created_hint;  ///< per created encoding: where its lookup ended
     std::vector<StateId> resolved;             ///< per created encoding: its real id (set by the explorer)
     /// The exact values met in the batches of this set, kept across
@@ -163,7 +164,7 @@ public:
   /// Worker `i`'s records of the current batch.
   Buffers& buffers(std::size_t i) { return *batches_[current_].buffers[i]; }
   /// The number of encodings and of their bytes that the current batch's
-  /// workers did not find in the store: at most what committing it adds.
+  /// workers gave provisional ids: at most what committing it adds.
   std::pair<std::size_t, std::size_t> created() const;
   std::size_t threads() const { return workers_.size(); }
 
@@ -178,7 +179,6 @@ private:
   /// One thread's scratch, shared by its batches.
   struct alignas(64) Worker {
     Workspace work;
-    IntegerConfiguration work_scratch;  ///< of the collision test of a created encoding
   };
   /// A batch: its states, what each thread recorded of it, its stops.
   struct Batch {

@@ -112,6 +112,14 @@ public:
     /// stale hint starts from it instead of hashing again.
     std::uint64_t hash = 0;
     bool hashed = false;
+    /// A hint that carries only the hash of `key`: an insert from it probes
+    /// from the home slot, without hashing again.
+    static Hint of(const Key& key) {
+      Hint h;
+      h.hash = key.hash;
+      h.hashed = true;
+      return h;
+    }
   };
   /// The id of `encoding`, inserted (with the next id) when new; `second` is
   /// true when it was inserted.  Amortised O(length).
