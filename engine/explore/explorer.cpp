@@ -451,16 +451,11 @@ std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& 
     pool_->start(store_, cursor_, last, *monitor_, with_goal);
   }
   try {
-    const std::optional<StopReason> stop = pool_->finish();
-    // No worker reads a table detached for this batch any more.
-    store_.drop_detached();
-    if (stop) return stop;
+    if (const std::optional<StopReason> stop = pool_->finish()) return stop;
   } catch (const std::bad_alloc&) {
     // A worker's buffers are its own; nothing of the graph was touched.
-    store_.drop_detached();
     return StopReason::memory_limit;
   } catch (const AlgorithmFailure&) {
-    store_.drop_detached();
     // The algorithm failed on some state of the batch.  One thread then
     // expands the batch, so that the search stops at the first such state
     // in id order, with the graph of a one-thread search, and without
@@ -482,11 +477,11 @@ std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& 
 void Explorer::start_next_batch(StateId first, const Probe& probe, const ParallelExpander::Goal* goal) {
   // The next batch is expanded while this one is committed, so that the
   // commit, which runs on one thread, is off the critical path.  Its
-  // workers look up the store while the commit adds to it; that is safe
-  // once the store has room for everything the commit can add, which
-  // find_shared() relies on.  A batch that cannot be started (too small,
-  // after a failed one, or without room) is simply started later, after
-  // the commit: the outcome is the same.
+  // helpers read the states they expand from the store while the commit
+  // adds to it; that is safe once the arena and the offsets have room for
+  // everything the commit can add, so that they do not move.  A batch that
+  // cannot be started (too small, after a failed one, or without room) is
+  // simply started later, after the commit: the outcome is the same.
   const StateId last = batch_end(first, probe);
   if (last - first < 8 * parallel_.threads || first < sequential_until_) return;
   const auto [states, bytes] = pool_->created();
@@ -494,33 +489,30 @@ void Explorer::start_next_batch(StateId first, const Probe& probe, const Paralle
   project_store(room, bytes);
   if (!monitor_->fits(store_.reserve_growth(room, bytes))) return;
   if (!store_.reserve_space(room, bytes)) return;
-  // A table that must grow is rebuilt while the workers read the old one,
-  // which they then do for this batch: they do not see the states the
-  // commit stores meanwhile, and give those provisional ids instead.  The
-  // rebuild and then the commit run on this thread, so the batch is made
-  // long enough to keep the others busy meanwhile: a rebuild rehashes every
-  // stored state (tens of nanoseconds each), an expansion takes
-  // microseconds, so a thirty-second of the store per thread is enough --
-  // up to four batches' worth, since the workers' buffers keep the
-  // capacity of the longest batch (at 2 * 10^7 states a thirty-second held
-  // 0.9 GiB of buffers, against a peak of 1.8 GiB for one thread; four
-  // batches cover the rebuilds of up to about 10^6 states).
-  const bool detached = store_.detach_table(room);
+  // The helpers never read the hash table, so a table that must grow is
+  // grown here, on this thread, while they expand.  The growth and then
+  // the commit run on this thread, so the batch is made long enough to
+  // keep the others busy meanwhile: a growth rehashes every stored state
+  // (tens of nanoseconds each), an expansion takes microseconds, so a
+  // thirty-second of the store per thread is enough -- up to four batches'
+  // worth, since the workers' buffers keep the capacity of the longest
+  // batch (at 2 * 10^7 states a thirty-second held 0.9 GiB of buffers,
+  // against a peak of 1.8 GiB for one thread; four batches cover the
+  // growths of up to about 10^6 states).
+  const bool grows = store_.table_grows(room);
   const std::size_t longer = std::min(store_.size() / 32, 4 * parallel_.batch_per_thread) * parallel_.threads;
-  pool_->start(store_, first, detached ? batch_end(first, probe, longer) : last, *monitor_, goal);
-  if (!detached) return;
+  pool_->start(store_, first, grows ? batch_end(first, probe, longer) : last, *monitor_, goal);
+  if (!grows) return;
   try {
-    store_.rebuild_table();
+    store_.reserve_table(room);
   } catch (const std::bad_alloc&) {
-    // The commit grows the table itself then, as memory allows.
-    pool_->cancel();
-    store_.reattach_table();
+    // The store is as it was; the commit grows the table itself then, as
+    // memory allows.
   }
 }
 
 void Explorer::cancel_batch() {
   if (pool_) pool_->cancel();
-  store_.drop_detached();
 }
 
 std::optional<StopReason> Explorer::commit_state(const Goal& goal, bool& fallback) {

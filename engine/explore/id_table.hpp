@@ -70,27 +70,6 @@ public:
     }
   }
 
-  /// probe() for a reader on another thread than the one that calls
-  /// set(), over the slots `slots` of a table of `mask` + 1 slots and ids
-  /// under `id_mask` (its data(), mask() and id_mask(), which the reader
-  /// keeps where the writer's thread does not write: StateStore's reader
-  /// view).  Each slot is read with acquire order, so the key of an id it
-  /// sees is seen whole.  Returns the slot and the id read there (kEmpty
-  /// when the probe ended at an empty slot): the slot itself may be filled
-  /// by then.  Precondition: the table does not grow (and no id is erased)
-  /// meanwhile.
-  template <class Eq>
-  static std::pair<std::size_t, std::uint32_t> probe_shared(const std::uint32_t* slots, std::size_t mask,
-                                                            std::uint32_t id_mask, std::uint64_t hash, Eq eq) {
-    const std::uint32_t tag = tag_of(hash, id_mask);
-    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-      const std::uint32_t e = __atomic_load_n(&slots[i], __ATOMIC_ACQUIRE);
-      if (e == kEmpty) return {i, kEmpty};
-      if (((e ^ tag) & ~id_mask) == 0 && eq(e & id_mask)) return {i, e & id_mask};
-    }
-  }
-  const std::uint32_t* data() const { return slots_.data(); }
-  std::size_t mask() const { return slots_.size() - 1; }
   /// The bits of a slot that hold its id (all of them without tags).
   std::uint32_t id_mask() const { return id_mask_; }
 
@@ -99,9 +78,8 @@ public:
   /// the contents.
   void prefetch(std::uint64_t hash) const { __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]); }
   /// The same for a slot about to be written: the line is asked for in the
-  /// state a write needs, so that the write does not wait for another core
-  /// (the explorer's commit stores a state in the slot where a worker on
-  /// another core ended its probe).
+  /// state a write needs (the explorer's commit of a parallel batch stores
+  /// a state where the probe of the hint it was given ends).
   void prefetch_slot(std::size_t slot) const { __builtin_prefetch(&slots_[slot & (slots_.size() - 1)], 1); }
 
   /// The id at `slot` (kEmpty when empty).
@@ -110,21 +88,21 @@ public:
     return e == kEmpty ? kEmpty : e & id_mask_;
   }
   /// Puts `id`, of a key of hash `hash`, into the empty slot that probe()
-  /// returned, with release order: a probe_shared() on another thread that
-  /// sees `id` also sees what the caller wrote of its key before.  (A plain
-  /// store on x86.)
+  /// returned.
   void set(std::size_t slot, std::uint32_t id, std::uint64_t hash) {
     assert(slots_[slot] == kEmpty && (id & ~id_mask_) == 0 && id != id_mask_);
-    __atomic_store_n(&slots_[slot], id | tag_of(hash, id_mask_), __ATOMIC_RELEASE);
+    slots_[slot] = id | tag_of(hash, id_mask_);
   }
 
   /// Doubles the table (or makes it `slots` slots, a larger power of two)
   /// and re-inserts the ids 0 .. count-1; `hash_of(id)` gives an id's
-  /// hash.  Cost: O(count + slots).
+  /// hash.  Builds the new table beside the old one: when its allocation
+  /// throws, the table is as it was.  Cost: O(count + slots).
   template <class HashOf>
   void grow(std::uint32_t count, HashOf hash_of, std::size_t slots = 0) {
     assert(slots == 0 || (slots > slots_.size() && (slots & (slots - 1)) == 0));
-    slots_.assign(slots != 0 ? slots : 2 * slots_.size(), kEmpty);
+    std::vector<std::uint32_t> grown(slots != 0 ? slots : 2 * slots_.size(), kEmpty);
+    slots_.swap(grown);
     set_id_mask();
     const std::size_t mask = slots_.size() - 1;
     for (std::uint32_t id = 0; id < count; ++id) {

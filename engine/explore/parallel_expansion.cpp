@@ -165,8 +165,9 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   // One pointer captured, so that the std::function holds the lambda
   // without allocating (it is built once per state).
   // Only the committing thread's worker looks successors up in the store:
-  // it probes the table it writes itself, lines of its own cache.  A
-  // helper's probe would read slots and states that the committing core
+  // it runs after the commit, on the thread that wrote the table, so it
+  // reads lines of its own cache, and nothing changes the store meanwhile.
+  // A helper's probe would read slots and states that the committing core
   // has just written, each a transfer of a line between the cores -- on
   // this kind of machine the costliest access of the search, far costlier
   // than the probe the commit then makes instead (docs/performance.md,
@@ -175,26 +176,18 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   struct Lookup {
     const StateStore& store;
     Buffers& out;
-    std::size_t stored;
     bool probe_store;
-  } lookup{store, out, b.stored, w == 0};
+  } lookup{store, out, w == 0};
   const IdOf id_of = [l = &lookup](const std::string& e) -> std::optional<StateId> {
     poll_stop();
-    // The explorer may be committing the batch before this one meanwhile,
-    // and a state it stores is taken from the store like any other --
-    // unless this worker has given it a provisional id already, when it
-    // keeps that.  So a state keeps its id throughout the batch, which
+    // An encoding gets the same id at every lookup of the batch (the store
+    // does not change while the one worker that reads it runs), which
     // equal actions rely on: they are recognised by their targets' ids.
-    // (Once found, a state is found again: the store only grows.)
     // One hash for both stores.
     const StateStore::Key key(e);
     StateStore::Hint hint = StateStore::Hint::of(key);
     if (l->probe_store) {
-      if (const auto id = l->store.find_shared(key, &hint)) {
-        if (*id < l->stored) return id;
-        if (const auto local = l->out.created.find(key)) return kProvisional | *local;
-        return id;
-      }
+      if (const auto id = l->store.find(key, &hint)) return id;
     }
     const auto [local, inserted] = l->out.created.insert(key);
     if (inserted) l->out.created_hint.push_back(hint);
@@ -267,7 +260,6 @@ void ParallelExpander::start(const StateStore& store, StateId first, StateId las
   b.store = &store;
   b.first = first;
   b.last = last;
-  b.stored = store.size();
   b.monitor = &monitor;
   b.goal = goal;
   // Each record is written by the worker that expands its state.

@@ -87,9 +87,12 @@ public:
 
   /// Starts expanding the stored states [first, last) of `store` on the
   /// helper threads and returns at once; finish() joins it.  While the
-  /// batch is in flight the workers call `store.find_shared()`, so the
-  /// caller may only add states to `store` that its reserve() made room
-  /// for, and must cancel() before anything else changes it.  `monitor` is
+  /// batch is in flight the helpers read those states with
+  /// `store.encoding_shared()` (and nothing else of the store), so the
+  /// caller may only add states to `store` that its reserve_space() made
+  /// room for (its table may grow), and must cancel() before anything else
+  /// changes it.  finish() looks successors up in `store` on the caller's
+  /// thread.  `monitor` is
   /// installed as each worker's StopSignal; `goal` (optional) is evaluated
   /// as the sequential search does, on the exact path.  Precondition: no
   /// batch in flight.  Cost: one wake-up of each helper.
@@ -184,10 +187,6 @@ private:
   struct Batch {
     const StateStore* store = nullptr;
     StateId first = 0, last = 0;
-    /// The states stored when the batch started: a worker takes a later
-    /// one from the store only when it has not given it a provisional id
-    /// already (see expand_one()).
-    std::size_t stored = 0;
     Monitor* monitor = nullptr;
     const Goal* goal = nullptr;
     std::vector<BatchState> states;

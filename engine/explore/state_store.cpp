@@ -452,8 +452,7 @@ bool decode_integer_configuration(std::string_view b, std::size_t n, IntegerConf
 StateStore::StateStore() : offsets_{0}, slots_(1024, IdTags::from_hash) { sync_view(); }
 
 StateStore::StateStore(const StateStore& o)
-    : arena_(o.arena_), generation_(o.generation_), detached_(o.detached_), reading_detached_(o.reading_detached_),
-      rebuilt_slots_(o.rebuilt_slots_), offsets_(o.offsets_), slots_(o.slots_) {
+    : arena_(o.arena_), generation_(o.generation_), offsets_(o.offsets_), slots_(o.slots_) {
   sync_view();
 }
 
@@ -467,9 +466,6 @@ StateStore& StateStore::operator=(StateStore o) noexcept {
 void StateStore::swap(StateStore& o) noexcept {
   arena_.swap(o.arena_);
   std::swap(generation_, o.generation_);
-  std::swap(detached_, o.detached_);
-  std::swap(reading_detached_, o.reading_detached_);
-  std::swap(rebuilt_slots_, o.rebuilt_slots_);
   offsets_.swap(o.offsets_);
   std::swap(slots_, o.slots_);
   sync_view();
@@ -478,14 +474,8 @@ void StateStore::swap(StateStore& o) noexcept {
 
 void StateStore::sync_view() {
   // Compared first: an unchanged line stays shared in the readers' caches.
-  const IdTable& table = reading_detached_ ? detached_ : slots_;
-  const std::uint64_t generation = reading_detached_ ? Hint{}.generation : generation_;
   if (view_.arena != arena_.data()) view_.arena = arena_.data();
   if (view_.offsets != offsets_.data()) view_.offsets = offsets_.data();
-  if (view_.slots != table.data()) view_.slots = table.data();
-  if (view_.mask != table.mask()) view_.mask = table.mask();
-  if (view_.id_mask != table.id_mask()) view_.id_mask = table.id_mask();
-  if (view_.generation != generation) view_.generation = generation;
 }
 
 std::uint64_t StateStore::hash_of(StateId id) const { return hash_bytes(encoding(id)); }
@@ -551,20 +541,6 @@ std::optional<StateId> StateStore::find(const Key& k, Hint* hint) const {
   return std::nullopt;
 }
 
-std::optional<StateId> StateStore::find_shared(const Key& k, Hint* hint) const {
-  // Everything is read through the view, which the inserting thread does
-  // not write meanwhile.  The id the probe read, not the slot read again:
-  // the inserting thread may have filled an empty slot since.
-  const ReaderView& v = view_;
-  const auto [slot, id] = IdTable::probe_shared(v.slots, v.mask, v.id_mask, k.hash,
-                                                [&](StateId other) { return encoding_shared(other) == k.bytes; });
-  if (id != IdTable::kEmpty) return id;
-  // A hint in the detached table is stale by construction (its generation
-  // in the view).
-  if (hint != nullptr) *hint = Hint{slot, v.generation, k.hash, true};
-  return std::nullopt;
-}
-
 void StateStore::clear() {
   arena_.clear();
   offsets_.assign(1, 0);
@@ -581,50 +557,17 @@ std::size_t StateStore::slots_for(std::size_t states) const {
 
 void StateStore::reserve(std::size_t states, std::size_t bytes) {
   if (!reserve_space(states, bytes)) throw std::bad_alloc();
-  const std::size_t slots = slots_for(size() + states);
-  if (slots > slots_.slots()) {
-    slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, slots);
-    ++generation_;
-  }
-  sync_view();
+  reserve_table(states);
 }
 
-bool StateStore::detach_table(std::size_t states) {
-  assert(!reading_detached_);
-  const std::size_t slots = slots_for(size() + states);
-  if (slots <= slots_.slots()) return false;
-  detached_ = std::move(slots_);
-  slots_ = IdTable(64, IdTags::from_hash);
-  rebuilt_slots_ = slots;
-  reading_detached_ = true;
-  // Hints taken in the detached table are stale in the rebuilt one; the
-  // generation changes now, before any reader runs, so that find_shared()
-  // never reads it while it changes.
+bool StateStore::table_grows(std::size_t states) const { return slots_for(size() + states) > slots_.slots(); }
+
+void StateStore::reserve_table(std::size_t states) {
+  if (!table_grows(states)) return;
+  // IdTable::grow() builds the new table beside the old one, so a refused
+  // allocation leaves the store as it was.
+  slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, slots_for(size() + states));
   ++generation_;
-  sync_view();
-  return true;
-}
-
-void StateStore::rebuild_table() {
-  assert(reading_detached_ && rebuilt_slots_ > slots_.slots());
-  // The view keeps the detached table: readers read it until drop_detached().
-  slots_.grow(static_cast<StateId>(size()), [this](StateId id) { return hash_of(id); }, rebuilt_slots_);
-}
-
-void StateStore::drop_detached() {
-  if (!reading_detached_) return;
-  reading_detached_ = false;
-  detached_.release();
-  sync_view();
-}
-
-void StateStore::reattach_table() {
-  assert(reading_detached_);
-  slots_ = std::move(detached_);
-  detached_ = IdTable(64, IdTags::from_hash);
-  reading_detached_ = false;
-  ++generation_;
-  sync_view();
 }
 
 bool StateStore::reserve_space(std::size_t states, std::size_t bytes) {

@@ -129,15 +129,7 @@ public:
   /// given) says where the probe ended.
   std::optional<StateId> find(std::string_view encoding) const { return find(Key(encoding)); }
   std::optional<StateId> find(const Key& key, Hint* hint = nullptr) const;
-  /// find() for a thread other than the one inserting, while it inserts
-  /// within a reserve(): it sees each state either not yet or whole, and
-  /// once it has seen a state it sees it at every later call.  When nothing
-  /// is found, `hint` (if given) says where the probe ended.
-  std::optional<StateId> find_shared(std::string_view encoding, Hint* hint = nullptr) const {
-    return find_shared(Key(encoding), hint);
-  }
-  std::optional<StateId> find_shared(const Key& key, Hint* hint = nullptr) const;
-  /// insert() of an encoding that a find_shared() with `hint` did not find:
+  /// insert() of an encoding that a find() with `hint` did not find:
   /// the same result, with the compares of the part of the probe that the
   /// hint covers skipped (all of them, when no state was stored in between
   /// at the end of that probe).  A stale hint is ignored.
@@ -149,24 +141,17 @@ public:
   void clear();
   /// Makes room for `states` more states of `bytes` bytes in all: until
   /// they are inserted, insert() neither moves the arena nor the offsets
-  /// nor grows the hash table, so find_shared() may run meanwhile.
-  /// Cost: O(size()) when the table grows.
+  /// nor grows the hash table.  Throws std::bad_alloc when the memory is
+  /// refused.  Cost: O(size()) when the table grows.
   void reserve(std::size_t states, std::size_t bytes);
-  /// For lookups on other threads across a growth of the table: when the
-  /// table must grow for `states` more states, moves it aside, where
-  /// find_shared() keeps reading it (and sees none of the states inserted
-  /// from now on), and returns true.  The store then takes no insert() and
-  /// no find() until rebuild_table().  Precondition: no find_shared() runs.
-  bool detach_table(std::size_t states);
-  /// Builds the grown table from the arena, on the owner's thread while
-  /// find_shared() reads the detached one.  Cost: O(size()).
-  void rebuild_table();
-  /// Frees the detached table: find_shared() reads the store's own again.
-  /// Precondition: no find_shared() runs.  No effect when none is detached.
-  void drop_detached();
-  /// Puts the detached table back (its rebuild failed).  Precondition: no
-  /// find_shared() runs.
-  void reattach_table();
+  /// Whether `states` more states would make the hash table grow.
+  bool table_grows(std::size_t states) const;
+  /// Grows the hash table now for `states` more states, so that their
+  /// inserts do not; the arena and the offsets do not move, so that
+  /// encoding_shared() may run meanwhile on other threads.  Throws
+  /// std::bad_alloc, the store unchanged, when the memory is refused.
+  /// Cost: O(size()) when the table grows (every state rehashed).
+  void reserve_table(std::size_t states);
   /// Gives the arena and the offsets room for `states` more states of
   /// `bytes` bytes in all (the table untouched), at least doubling what
   /// they have; for a caller that knows how far the store will grow, and
@@ -189,9 +174,11 @@ public:
   std::string_view encoding(StateId id) const {
     return {reinterpret_cast<const char*>(arena_.data()) + offsets_[id], offsets_[id + 1] - offsets_[id]};
   }
-  /// encoding() for a thread other than the one inserting, under the
-  /// conditions of find_shared(), for a state it has found or that was
-  /// stored before.
+  /// encoding() for a thread other than the one inserting, while it
+  /// inserts within a reserve_space(), for a state stored before that
+  /// thread was started (or otherwise synchronised with the inserts).
+  /// Reads through a view that insert() writes only when the arena or the
+  /// offsets move, which they do not then.
   std::string_view encoding_shared(StateId id) const {
     const std::uint64_t* offsets = view_.offsets;
     return {reinterpret_cast<const char*>(view_.arena) + offsets[id], offsets[id + 1] - offsets[id]};
@@ -233,27 +220,18 @@ private:
   /// Incremented whenever a state may move or vanish in the table (it
   /// grows, states are removed): a Hint of another generation is stale.
   std::uint64_t generation_ = 0;
-  /// The table that find_shared() reads while the store's own is rebuilt
-  /// (detach_table()), and the size of the rebuilt one.
-  IdTable detached_{64, IdTags::from_hash};
-  bool reading_detached_ = false;
-  std::size_t rebuilt_slots_ = 0;
   std::vector<std::uint64_t> offsets_;
   IdTable slots_{64, IdTags::from_hash};  ///< the ids, hashed by their encodings, with bits of the hash
-  /// What find_shared() and encoding_shared() read, on cache lines of
-  /// their own.  The headers of the vectors above share lines with the
-  /// ends that every insert() writes, so a reader on another core that
-  /// read the data pointers there missed its cache at each lookup while
-  /// the owner inserted (docs/performance.md, "Parallel search").  The
-  /// pointers change only when a buffer moves or the table read changes,
-  /// which never happens while find_shared() runs.
+  /// What encoding_shared() reads, on a cache line of its own.  The
+  /// headers of the vectors above share lines with the ends that every
+  /// insert() writes, so a reader on another core that read the data
+  /// pointers there missed its cache at each state while the owner
+  /// inserted (docs/performance.md, "Parallel search").  The pointers
+  /// change only when a buffer moves, which never happens within a
+  /// reserve_space().
   struct alignas(64) ReaderView {
     const std::uint8_t* arena = nullptr;
     const std::uint64_t* offsets = nullptr;
-    const std::uint32_t* slots = nullptr;
-    std::size_t mask = 0;
-    std::uint32_t id_mask = IdTable::kEmpty;
-    std::uint64_t generation = 0;  ///< of the hints a miss gives
   };
   ReaderView view_;
 };

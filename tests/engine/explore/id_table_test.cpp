@@ -71,14 +71,16 @@ TEST(IdTable, TagsGiveTheSameIdsAndSpareTheComparesWithOtherKeys) {
   EXPECT_LT(tagged.eq_calls, plain.eq_calls / 16);
 }
 
-TEST(IdTable, ATaggedReaderProbeAndAnEraseSeeTheIdsWithoutTheirTags) {
+TEST(IdTable, ATaggedProbeFromASlotAndAnEraseSeeTheIdsWithoutTheirTags) {
   const Keys keys(3000, 11);
   Table t(IdTags::from_hash, keys);
   for (std::uint32_t i = 0; i < 3000; ++i) ASSERT_TRUE(t.insert(i, i));
   for (std::uint32_t i = 0; i < 3000; i += 5) {
-    const auto [slot, id] = IdTable::probe_shared(t.table.data(), t.table.mask(), t.table.id_mask(), keys.hashes[i],
-                                                  [&](std::uint32_t other) { return other == i; });
-    EXPECT_EQ(id, i);
+    // From the home slot (a probe_at() given a hint of the same table
+    // starts later, where this one passes).
+    const std::size_t slot = t.table.probe_at(keys.hashes[i], [&](std::uint32_t other) { return other == i; },
+                                              static_cast<std::size_t>(keys.hashes[i]));
+    EXPECT_EQ(t.table.at(slot), i);
     EXPECT_EQ(slot, t.probe(i));
   }
   // Erasing the last ones leaves the table of the first ones.

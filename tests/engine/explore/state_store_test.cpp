@@ -413,6 +413,7 @@ TEST(StateStore, AnInsertFromAHintGivesTheIdsOfAPlainInsert) {
   // A worker looks up encodings that are not stored (keeping hints), the
   // explorer then stores other states and then these, from the hints: the
   // ids and every later lookup are those of plain inserts in that order.
+  // A hint that carries only the hash gives them too.
   const std::vector<std::string> first = some_encodings(3000, 1), later = some_encodings(3000, 2);
   for (const bool grow_between : {false, true}) {
     StateStore hinted, plain;
@@ -425,7 +426,8 @@ TEST(StateStore, AnInsertFromAHintGivesTheIdsOfAPlainInsert) {
     if (!grow_between) hinted.reserve(6000, 200000);
     std::vector<StateStore::Hint> hints(later.size());
     for (std::size_t i = 0; i < later.size(); ++i) {
-      ASSERT_FALSE(hinted.find_shared(later[i], &hints[i]).has_value());
+      ASSERT_FALSE(hinted.find(StateStore::Key(later[i]), &hints[i]).has_value());
+      if (i % 3 == 0) hints[i] = StateStore::Hint::of(StateStore::Key(later[i]));
     }
     for (std::size_t i = 1000; i < first.size(); ++i) {
       EXPECT_EQ(hinted.insert(first[i]), plain.insert(first[i])) << i;
@@ -447,7 +449,7 @@ TEST(StateStore, AnInsertFromAHintGivesTheIdsOfAPlainInsert) {
 TEST(StateStore, AKeyHashesOnceForLookupsInSeveralStoresAndAFindHintsTheInsert) {
   // The explorer's own lookup: find() with a hint, then the insert from it,
   // gives the ids of plain inserts; one key serves two stores (a worker's
-  // lookup in the shared store and then in its own).
+  // lookup in the explorer's store and then in its own).
   const std::vector<std::string> encodings = some_encodings(5000, 3);
   StateStore hinted, plain, other;
   for (std::size_t i = 0; i < encodings.size(); ++i) {
@@ -460,7 +462,7 @@ TEST(StateStore, AKeyHashesOnceForLookupsInSeveralStoresAndAFindHintsTheInsert) 
     if (i % 2 == 0) {
       EXPECT_EQ(other.insert(key), std::make_pair(static_cast<StateId>(i / 2), true));
     }
-    EXPECT_EQ(other.find_shared(key).has_value(), i % 2 == 0) << i;
+    EXPECT_EQ(other.find(key).has_value(), i % 2 == 0) << i;
   }
   for (std::size_t i = 0; i < encodings.size(); ++i) {
     EXPECT_EQ(hinted.find(StateStore::Key(encodings[i])), plain.find(encodings[i]));
@@ -488,10 +490,11 @@ TEST(StateStore, AReserveKeepsTheArenaAndTheTableInPlace) {
   EXPECT_EQ(st.memory_bytes() <= st.capacity_bytes(), true);
 }
 
-TEST(StateStore, ADetachedTableServesLookupsWhileTheOwnerRebuildsAndInserts) {
-  // The explorer's pattern when the table must grow for a batch: readers
-  // keep the old table, the owner rebuilds a larger one and stores new
-  // states in it; readers see the old states only, the owner everything.
+TEST(StateStore, ReadersOfStoredStatesReadOnWhileTheOwnerGrowsTheTableAndInserts) {
+  // The explorer's pattern for a batch: helper threads read the states
+  // they expand (stored before they started) while the owner grows the
+  // table and stores new states within a reserve_space().  The readers see
+  // those states whole; the owner's ids are those of plain inserts.
   const std::vector<std::string> enc = some_encodings(20000, 4);
   StateStore st, reference;
   for (std::size_t i = 0; i < 3000; ++i) {
@@ -501,67 +504,32 @@ TEST(StateStore, ADetachedTableServesLookupsWhileTheOwnerRebuildsAndInserts) {
   std::size_t bytes = 0;
   for (std::size_t i = 3000; i < enc.size(); ++i) bytes += enc[i].size();
   ASSERT_TRUE(st.reserve_space(enc.size() - 3000, bytes));
-  ASSERT_TRUE(st.detach_table(enc.size() - 3000));
+  ASSERT_TRUE(st.table_grows(enc.size() - 3000));
+  StateStore::Hint stale;
+  ASSERT_FALSE(st.find(StateStore::Key(enc[3000]), &stale).has_value());
+  const char* arena = st.encoding(0).data();
   std::atomic<bool> done{false};
   std::atomic<std::size_t> wrong{0};
   std::thread reader([&] {
     while (!done.load()) {
-      for (std::size_t i = 0; i < enc.size(); i += 11) {
-        StateStore::Hint hint;
-        const auto id = st.find_shared(enc[i], &hint);
-        if (i < 3000 ? id != std::optional<StateId>(i) : id.has_value()) wrong.fetch_add(1);
-        // A hint taken in the detached table is never used as current.
-        if (!id && hint.generation != StateStore::Hint{}.generation) wrong.fetch_add(1);
+      for (std::size_t i = 0; i < 3000; i += 11) {
+        if (st.encoding_shared(static_cast<StateId>(i)) != enc[i]) wrong.fetch_add(1);
       }
     }
   });
-  st.rebuild_table();
-  for (std::size_t i = 3000; i < enc.size(); ++i) EXPECT_EQ(st.insert(enc[i]), reference.insert(enc[i])) << i;
+  st.reserve_table(enc.size() - 3000);
+  EXPECT_FALSE(st.table_grows(enc.size() - 3000));
+  // The hint was taken before the growth: stale, and ignored.
+  EXPECT_EQ(st.insert(enc[3000], stale), reference.insert(enc[3000]));
+  for (std::size_t i = 3001; i < enc.size(); ++i) {
+    EXPECT_EQ(st.insert_growth(enc[i].size()), 0u) << i;
+    EXPECT_EQ(st.insert(enc[i]), reference.insert(enc[i])) << i;
+  }
   done.store(true);
   reader.join();
   EXPECT_EQ(wrong.load(), 0u);
-  st.drop_detached();
-  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find_shared(enc[i]), std::optional<StateId>(i)) << i;
-  // A table that need not grow is not detached.
-  EXPECT_FALSE(st.detach_table(1));
-}
-
-TEST(StateStore, AReattachedTableIsTheTableBefore) {
-  const std::vector<std::string> enc = some_encodings(3000, 7);
-  StateStore st;
-  for (const std::string& e : enc) st.insert(e);
-  ASSERT_TRUE(st.detach_table(100000));
-  st.reattach_table();
-  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find(enc[i]), std::optional<StateId>(i));
-  EXPECT_EQ(st.insert("new"), std::make_pair(static_cast<StateId>(enc.size()), true));
-}
-
-TEST(StateStore, ALookupOnAnotherThreadSeesAStateWholeOrNotAtAll) {
-  // One thread inserts within a reserve while another looks the same
-  // encodings up: every answer is "not yet" or the state's own id.
-  const std::vector<std::string> enc = some_encodings(20000, 5);
-  StateStore st;
-  st.insert("first");
-  std::size_t bytes = 0;
-  for (const std::string& e : enc) bytes += e.size();
-  st.reserve(enc.size(), bytes);
-  std::atomic<bool> done{false};
-  std::atomic<std::size_t> wrong{0}, seen{0};
-  std::thread reader([&] {
-    while (!done.load()) {
-      for (std::size_t i = 0; i < enc.size(); i += 13) {
-        if (const auto id = st.find_shared(enc[i])) {
-          seen.fetch_add(1);
-          if (*id != i + 1) wrong.fetch_add(1);
-        }
-      }
-    }
-  });
-  for (const std::string& e : enc) st.insert(e);
-  done.store(true);
-  reader.join();
-  EXPECT_EQ(wrong.load(), 0u);
-  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find_shared(enc[i]), std::optional<StateId>(i + 1));
+  EXPECT_EQ(st.encoding(0).data(), arena);
+  for (std::size_t i = 0; i < enc.size(); ++i) EXPECT_EQ(st.find(enc[i]), std::optional<StateId>(i)) << i;
 }
 
 TEST(StateStore, ClearEmptiesAndKeepsWorking) {
