@@ -10,9 +10,24 @@ namespace ascat {
 
 namespace {
 
-// States are handed out in chunks: small enough that the threads finish a
-// batch together, large enough that the shared counter is rarely touched.
+// States are handed out in chunks, guided: an eighth of what is left per
+// thread, at least kChunk.  The last chunks are small, so that the threads
+// finish a batch together, and the first are large, so that the shared
+// counter, a line that moves between the cores at each take, is rarely
+// touched (a batch of 8192 states takes about 60 chunks, against 512 of 16).
 constexpr StateId kChunk = 16;
+
+/// The next chunk [first, second) of a batch ending at `last`; empty when
+/// the batch is all taken.
+std::pair<StateId, StateId> take_chunk(std::atomic<StateId>& next, StateId last, std::size_t threads) {
+  StateId begin = next.load(std::memory_order_relaxed);
+  for (;;) {
+    if (begin >= last) return {last, last};
+    const auto size = std::max<StateId>(kChunk, static_cast<StateId>((last - begin) / (8 * threads)));
+    const StateId end = std::min<StateId>(begin + size, last);
+    if (next.compare_exchange_weak(begin, end, std::memory_order_relaxed)) return {begin, end};
+  }
+}
 
 }  // namespace
 
@@ -133,9 +148,8 @@ void ParallelExpander::run_worker(std::size_t w, Batch& b) {
       // states in id order: an encoding a worker creates first in state s
       // does not occur in any state before s of the batch (see resolve in
       // the explorer).
-      const StateId begin = b.next.fetch_add(kChunk, std::memory_order_relaxed);
-      if (begin >= b.last) break;
-      const StateId end = std::min<StateId>(begin + kChunk, b.last);
+      const auto [begin, end] = take_chunk(b.next, b.last, threads());
+      if (begin == end) break;
       for (StateId s = begin; s < end && !b.abort.load(std::memory_order_relaxed); ++s) expand_one(wk, out, b, w, s);
     }
   } catch (const LimitReached& e) {
