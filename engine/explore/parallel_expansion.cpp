@@ -143,6 +143,11 @@ void ParallelExpander::run_worker(std::size_t w, Batch& b) {
   // polls it directly: a limit is seen by each within its next poll.
   const StopScope scope(b.monitor);
   try {
+    // On this thread: the table of its store of encodings alone is hundreds
+    // of kilobytes, which, cleared by the caller's thread at the start of
+    // the batch, were lines of that thread's cache that this one then had
+    // to take over, at every probe of its store.
+    out.clear_batch();
     while (!b.abort.load(std::memory_order_relaxed)) {
       // Chunks are taken in increasing order, so each worker meets its
       // states in id order: an encoding a worker creates first in state s
@@ -276,9 +281,9 @@ void ParallelExpander::start(const StateStore& store, StateId first, StateId las
   b.last = last;
   b.monitor = &monitor;
   b.goal = goal;
-  // Each record is written by the worker that expands its state.
+  // Each record is written by the worker that expands its state, and each
+  // worker clears its own buffers (run_worker()).
   if (b.states.size() < last - first) b.states.resize(last - first);
-  for (auto& out : b.buffers) out->clear_batch();
   std::fill(b.stops.begin(), b.stops.end(), std::nullopt);
   std::fill(b.errors.begin(), b.errors.end(), nullptr);
   b.next.store(first);
