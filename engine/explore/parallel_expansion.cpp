@@ -181,8 +181,6 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   st.created_begin = out.created.size();
   const std::size_t integer_before = wk.work.integer_states, fallbacks_before = wk.work.exact_fallbacks;
   const StateStore& store = *b.store;
-  // One pointer captured, so that the std::function holds the lambda
-  // without allocating (it is built once per state).
   // Only the committing thread's worker looks successors up in the store:
   // it runs after the commit, on the thread that wrote the table, so it
   // reads lines of its own cache, and nothing changes the store meanwhile.
@@ -191,7 +189,9 @@ void ParallelExpander::expand_one(Worker& wk, Buffers& out, Batch& b, std::size_
   // this kind of machine the costliest access of the search, far costlier
   // than the probe the commit then makes instead (docs/performance.md,
   // "Parallel search").  So a helper gives every successor a provisional
-  // id and leaves the lookup to the commit.
+  // id and leaves the lookup to the commit.  One pointer captured, so that
+  // the std::function holds the lambda without allocating (it is built
+  // once per state).
   struct Lookup {
     const StateStore& store;
     Buffers& out;

@@ -128,7 +128,7 @@ public:
     /// (of its ActionRecord::positions); empty without.
     std::vector<std::uint32_t> target_permutations;
     StateStore created;                        ///< encodings given provisional ids
-    std::vector<StateStore::Hint> created_hint;  ///< per created encoding: where its lookup ended
+    std::vector<StateStore::Hint> created_hint;  ///< per created encoding: where its lookup ended (a helper's: the hash only)
     std::vector<StateId> resolved;             ///< per created encoding: its real id (set by the explorer)
     /// The exact values met in the batches of this set, kept across
     /// batches, and their ids in the game graph's table (kNoValue until the
