@@ -6,7 +6,9 @@
 #include "geometry/text_io.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
+#include <limits>
 #include <new>
 #include <type_traits>
 
@@ -434,7 +436,36 @@ StateId Explorer::batch_end(StateId first, const Probe& probe, std::size_t at_le
   StateId last = static_cast<StateId>(first + std::min(per_batch, (stored + 1) / 2));
   if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, first + 1)));
   if (limits_.max_depth < level_begin_.size()) last = std::min(last, level_begin_[limits_.max_depth]);
+  last = std::min(last, fill_cap(first));
   return std::max(last, first);
+}
+
+StateId Explorer::fill_cap(StateId first) const {
+  // A one-thread search under --max-states stops at the state whose
+  // successors fill the store; the states after it are never expanded, and
+  // at the end of a search they are the deepest, often the costliest ones
+  // (exact coordinates grow with the depth: the states of one batch past
+  // the fill took an Algorithm 3 search of 20 000 states from 14 to 29
+  // seconds of processor time).  Where the store fills cannot be told
+  // before the commit, and the rate of new states per state moved from
+  // 0.4 to 0.9 within one level of that search, so no rate predicts it.
+  // What bounds it is that a state adds at most as many new states as it
+  // has distinct successors, on average fewer than the search's
+  // transitions per expanded state: a batch reaches only as far as those
+  // transitions could take the room left.  Near the limit the batches
+  // shrink geometrically (each uses a share of what is left), and a batch
+  // that could not fill the store is expanded past the fill point by
+  // nothing.  The cap is measured from the cursor, so a batch started
+  // before the one at the cursor is committed counts that one's states.
+  const std::size_t size = store_.size();
+  if (limits_.max_states <= size) return first;
+  const std::size_t room = limits_.max_states - size;
+  if (stats_.transitions == 0) return std::numeric_limits<StateId>::max();
+  // Both factors are below 2^31 (the parallel search runs below
+  // ParallelExpander::kProvisional states), so the product fits.
+  assert(room < ParallelExpander::kProvisional && stats_.expanded < ParallelExpander::kProvisional);
+  const std::size_t reach = cursor_ + room * stats_.expanded / stats_.transitions;
+  return static_cast<StateId>(std::min<std::size_t>(reach, std::numeric_limits<StateId>::max()));
 }
 
 std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& probe) {
@@ -448,7 +479,14 @@ std::optional<StopReason> Explorer::expand_batch(const Goal& goal, const Probe& 
     // waking the threads for.
     if (last - cursor_ < 8 * parallel_.threads || cursor_ < sequential_until_) return expand_next(goal);
     if (!pool_) pool_ = std::make_unique<ParallelExpander>(generator_, robots_, parallel_.threads);
-    pool_->start(store_, cursor_, last, *monitor_, with_goal);
+    try {
+      pool_->start(store_, cursor_, last, *monitor_, with_goal);
+    } catch (const std::bad_alloc&) {
+      // No room for the batch's records: this state is expanded on this
+      // thread, as a one-thread search does it, and meets the memory limit
+      // there if memory is that short.
+      return expand_next(goal);
+    }
   }
   try {
     if (const std::optional<StopReason> stop = pool_->finish()) return stop;
@@ -501,7 +539,11 @@ void Explorer::start_next_batch(StateId first, const Probe& probe, const Paralle
   // growths of up to about 10^6 states).
   const bool grows = store_.table_grows(room);
   const std::size_t longer = std::min(store_.size() / 32, 4 * parallel_.batch_per_thread) * parallel_.threads;
-  pool_->start(store_, first, grows ? batch_end(first, probe, longer) : last, *monitor_, goal);
+  try {
+    pool_->start(store_, first, grows ? batch_end(first, probe, longer) : last, *monitor_, goal);
+  } catch (const std::bad_alloc&) {
+    return;  // started after the commit, or expanded on this thread
+  }
   if (!grows) return;
   try {
     store_.reserve_table(room);

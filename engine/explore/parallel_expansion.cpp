@@ -276,6 +276,8 @@ void ParallelExpander::start(const StateStore& store, StateId first, StateId las
   // The batch not being committed: the current one's records stay valid.
   const std::size_t slot = 1 - current_;
   Batch& b = batches_[slot];
+  // The one allocation, first: when it is refused nothing has changed.
+  if (b.states.size() < last - first) b.states.resize(last - first);
   b.store = &store;
   b.first = first;
   b.last = last;
@@ -283,7 +285,6 @@ void ParallelExpander::start(const StateStore& store, StateId first, StateId las
   b.goal = goal;
   // Each record is written by the worker that expands its state, and each
   // worker clears its own buffers (run_worker()).
-  if (b.states.size() < last - first) b.states.resize(last - first);
   std::fill(b.stops.begin(), b.stops.end(), std::nullopt);
   std::fill(b.errors.begin(), b.errors.end(), nullptr);
   b.next.store(first);

@@ -95,7 +95,9 @@ public:
   /// thread.  `monitor` is
   /// installed as each worker's StopSignal; `goal` (optional) is evaluated
   /// as the sequential search does, on the exact path.  Precondition: no
-  /// batch in flight.  Cost: one wake-up of each helper.
+  /// batch in flight.  Throws std::bad_alloc, nothing started or changed,
+  /// when the memory for the batch's records is refused.  Cost: one
+  /// wake-up of each helper.
   void start(const StateStore& store, StateId first, StateId last, Monitor& monitor, const Goal* goal);
   /// Whether a batch is in flight, and its first state.
   bool in_flight() const { return in_flight_; }
