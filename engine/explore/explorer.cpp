@@ -453,10 +453,11 @@ StateId Explorer::fill_cap(StateId first) const {
   // has distinct successors, on average fewer than the search's
   // transitions per expanded state: a batch reaches only as far as those
   // transitions could take the room left.  Near the limit the batches
-  // shrink geometrically (each uses a share of what is left), and a batch
-  // that could not fill the store is expanded past the fill point by
-  // nothing.  The cap is measured from the cursor, so a batch started
-  // before the one at the cursor is committed counts that one's states.
+  // shrink geometrically (each uses a share of what is left), and only the
+  // batch that does fill the store expands states past the fill point, no
+  // more than the room over the transitions per state.  The cap is
+  // measured from the cursor, so a batch started before the one at the
+  // cursor is committed counts that one's states.
   const std::size_t size = store_.size();
   if (limits_.max_states <= size) return first;
   const std::size_t room = limits_.max_states - size;
