@@ -436,11 +436,11 @@ StateId Explorer::batch_end(StateId first, const Probe& probe, std::size_t at_le
   StateId last = static_cast<StateId>(first + std::min(per_batch, (stored + 1) / 2));
   if (probe) last = static_cast<StateId>(std::min<std::size_t>(last, std::max<std::size_t>(next_probe_, first + 1)));
   if (limits_.max_depth < level_begin_.size()) last = std::min(last, level_begin_[limits_.max_depth]);
-  last = std::min(last, fill_cap(first));
+  last = std::min(last, fill_cap());
   return std::max(last, first);
 }
 
-StateId Explorer::fill_cap(StateId first) const {
+StateId Explorer::fill_cap() const {
   // A one-thread search under --max-states stops at the state whose
   // successors fill the store; the states after it are never expanded, and
   // at the end of a search they are the deepest, often the costliest ones
@@ -459,7 +459,7 @@ StateId Explorer::fill_cap(StateId first) const {
   // measured from the cursor, so a batch started before the one at the
   // cursor is committed counts that one's states.
   const std::size_t size = store_.size();
-  if (limits_.max_states <= size) return first;
+  if (limits_.max_states <= size) return cursor_;
   const std::size_t room = limits_.max_states - size;
   if (stats_.transitions == 0) return std::numeric_limits<StateId>::max();
   // Both factors are below 2^31 (the parallel search runs below

@@ -174,10 +174,10 @@ private:
   /// The end of a batch that starts at stored state `first`, of at least
   /// `at_least` states when the frontier is large enough.
   StateId batch_end(StateId first, const Probe& probe, std::size_t at_least = 0) const;
-  /// How far a batch from `first` may reach under --max-states: as far as
-  /// the cursor plus the room left over the transitions per expanded
-  /// state (`first` when the store is full).  O(1).
-  StateId fill_cap(StateId first) const;
+  /// How far a batch may reach under --max-states: the cursor plus the
+  /// room left over the transitions per expanded state (the cursor when
+  /// the store is full).  O(1).
+  StateId fill_cap() const;
   /// Starts the batch after the current one (from `first`) on the helper
   /// threads, when it is large enough and the store has room for what the
   /// current batch's commit adds.
